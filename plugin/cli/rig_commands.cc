@@ -1,0 +1,2 @@
+#include "cli.h"
+namespace keyanim::cli { void RegisterRigCommands(CLI::App&, Dispatcher&) {} }

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency from Debian's archive (run as root).
+# Safe to re-run: apt-get skips what is already installed.
+set -euo pipefail
+PACKAGES=(
+  cmake ninja-build g++ pkg-config python3-glad
+  libeigen3-dev libassimp-dev libopencv-dev libglfw3-dev libglm-dev libimgui-dev
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libtinygltf-dev libspectra-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup.sh: need root to install: ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "setup.sh: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

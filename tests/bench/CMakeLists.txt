@@ -1,0 +1,16 @@
+# Benchmarks (Google Benchmark): speed targets are checked here, never in unit
+# tests. Each *_bench.cc is one program; run them with scripts/bench.sh.
+find_package(benchmark REQUIRED)
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(f ${_benches})
+  get_filename_component(name ${f} NAME_WE)
+  add_executable(${name} ${f})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+  target_link_libraries(${name} PRIVATE keyanim_plugin keyanim_exporter keyanim_core
+                        benchmark::benchmark ${OpenCV_LIBS} keyanim_warnings)
+  if(TARGET keyanim_viewer)
+    target_link_libraries(${name} PRIVATE keyanim_viewer)
+  endif()
+  target_compile_definitions(${name} PRIVATE KEYANIM_TEST_DATA_DIR="${KEYANIM_DATA_DIR}"
+    KEYANIM_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets" KEYANIM_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test_tmp/bench")
+endforeach()
