@@ -16,6 +16,11 @@ struct Dispatcher {
   bool quiet = false;
 };
 
-void RegisterRigCommands(CLI::App& app, Dispatcher& dispatcher);
+// One function per command group, each in its own file (plugin/cli/<group>_commands.cc).
+void RegisterRigCommands(CLI::App& app, Dispatcher& dispatcher);      // rig info, rig export
+void RegisterVideoCommands(CLI::App& app, Dispatcher& dispatcher);    // silhouettes
+void RegisterModelCommands(CLI::App& app, Dispatcher& dispatcher);    // analyze, keys
+void RegisterPredictCommands(CLI::App& app, Dispatcher& dispatcher);  // predict, evaluate, run
+void RegisterViewerCommands(CLI::App& app, Dispatcher& dispatcher);   // view, render
 
 }  // namespace keyanim::cli

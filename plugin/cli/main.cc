@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", dispatcher.quiet, "No progress bars or informational output");
   app.set_version_flag("--version", "keyanim 0.1.0");
   keyanim::cli::RegisterRigCommands(app, dispatcher);
+  keyanim::cli::RegisterVideoCommands(app, dispatcher);
+  keyanim::cli::RegisterModelCommands(app, dispatcher);
+  keyanim::cli::RegisterPredictCommands(app, dispatcher);
+  keyanim::cli::RegisterViewerCommands(app, dispatcher);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

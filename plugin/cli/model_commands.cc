@@ -1,0 +1,5 @@
+// Placeholder registration until this command group lands; registers nothing.
+#include "cli.h"
+namespace keyanim::cli {
+void RegisterModelCommands(CLI::App&, Dispatcher&) {}
+}  // namespace keyanim::cli
