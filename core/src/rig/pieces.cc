@@ -2,6 +2,18 @@
 
 namespace keyanim {
 
+const JointPiece* RigPieces::FindPiece(int joint) const {
+  for (const JointPiece& p : pieces)
+    if (p.joint == joint) return &p;
+  return nullptr;
+}
+
+const JointEllipsoid* RigPieces::FindEllipsoid(int joint) const {
+  for (const JointEllipsoid& e : ellipsoids)
+    if (e.joint == joint) return &e;
+  return nullptr;
+}
+
 Status RigPieces::Validate(int num_joints) const {
   int last = -1;
   for (const JointPiece& p : pieces) {
@@ -9,7 +21,8 @@ Status RigPieces::Validate(int num_joints) const {
       return Internal("pieces are not sorted by distinct joint index");
     last = p.joint;
     if (!p.positions.allFinite() || !p.normals.allFinite())
-      return InvalidArgument("piece of joint " + std::to_string(p.joint) + " has non-finite values");
+      return InvalidArgument("piece of joint " + std::to_string(p.joint) +
+                             " has non-finite values");
     if (p.normals.rows() != p.positions.rows() ||
         static_cast<int>(p.source_vertex.size()) != p.positions.rows())
       return Internal("piece of joint " + std::to_string(p.joint) + " has mismatched arrays");
