@@ -1,0 +1,217 @@
+// OpenCV adapter for the segmentation building blocks (segmentation.h).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <utility>
+#include <vector>
+
+#include "keyanim/video/segmentation.h"
+
+namespace keyanim {
+namespace {
+
+// Views a core Image as a cv::Mat without copying.
+cv::Mat View(const Image& im) {
+  const int type = CV_MAKETYPE(CV_8U, im.channels);
+  return cv::Mat(im.height, im.width, type, const_cast<uint8_t*>(im.data.data()));
+}
+
+Image FromMat(const cv::Mat& m) {
+  Image im = Image::Zeros(m.cols, m.rows, m.channels());
+  const size_t row = static_cast<size_t>(m.cols) * m.channels();
+  for (int y = 0; y < m.rows; ++y) std::memcpy(&im.data[row * y], m.ptr(y), row);
+  return im;
+}
+
+cv::Mat GreyFloat(const Image& im) {
+  cv::Mat grey, f;
+  if (im.channels == 1) {
+    grey = View(im);
+  } else {
+    cv::cvtColor(View(im), grey, im.channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+  }
+  grey.convertTo(f, CV_32F);
+  return f;
+}
+
+double WeightedMedian(std::vector<std::pair<double, double>> v) {
+  std::sort(v.begin(), v.end());
+  double total = 0, acc = 0;
+  for (const auto& p : v) total += p.second;
+  for (const auto& p : v)
+    if ((acc += p.second) >= total / 2) return p.first;
+  return v.empty() ? 0 : v.back().first;
+}
+
+}  // namespace
+
+Result<Translation> EstimateTranslation(const Image& from, const Image& to) {
+  if (from.width != to.width || from.height != to.height || from.empty())
+    return InvalidArgument("EstimateTranslation: images of different sizes (" +
+                           std::to_string(from.width) + "x" + std::to_string(from.height) + " vs " +
+                           std::to_string(to.width) + "x" + std::to_string(to.height) + ")");
+  // Why not one phase correlation of the whole frames: a tracked animal
+  // stays put while the background slides, and a striped ground carries no
+  // horizontal information, so the whole-frame peak is often the wrong one.
+  // Instead: tiles (the animal spoils only a few), x from the correlation of
+  // the x-derivatives and y from the y-derivatives (a tile without texture
+  // along an axis has a weak peak on it), and the response-weighted median.
+  cv::Mat g[2], dx[2], dy[2];
+  const Image* im[2] = {&from, &to};
+  for (int i = 0; i < 2; ++i) {
+    cv::GaussianBlur(GreyFloat(*im[i]), g[i], cv::Size(0, 0), 0.7);
+    cv::Sobel(g[i], dx[i], CV_32F, 1, 0);
+    cv::Sobel(g[i], dy[i], CV_32F, 0, 1);
+  }
+  const int nx = from.width >= 4 * 48 ? 4 : from.width >= 2 * 48 ? 2 : 1;
+  const int ny = from.height >= 3 * 48 ? 3 : from.height >= 2 * 48 ? 2 : 1;
+  const cv::Size tile(from.width / nx, from.height / ny);
+  cv::Mat window;
+  // The Hann window removes the tile edges, which would pull peaks to zero.
+  cv::createHanningWindow(window, tile, CV_32F);
+  std::vector<std::pair<double, double>> xs, ys;
+  double response = 0;
+  try {
+    for (int ty = 0; ty < ny; ++ty)
+      for (int tx = 0; tx < nx; ++tx) {
+        const cv::Rect r(tx * tile.width, ty * tile.height, tile.width, tile.height);
+        double rx = 0, ry = 0;
+        const cv::Point2d sx = cv::phaseCorrelate(dx[0](r), dx[1](r), window, &rx);
+        const cv::Point2d sy = cv::phaseCorrelate(dy[0](r), dy[1](r), window, &ry);
+        xs.push_back({sx.x, rx * rx}), ys.push_back({sy.y, ry * ry});
+        response += (rx + ry) / (2.0 * nx * ny);
+      }
+  } catch (const cv::Exception& e) {
+    return Internal(std::string("phase correlation failed: ") + e.what());
+  }
+  return Translation{WeightedMedian(xs), WeightedMedian(ys), response};
+}
+
+MaskMoments ComputeMaskMoments(const Image& mask) {
+  MaskMoments m;
+  int x0 = mask.width, y0 = mask.height, x1 = -1, y1 = -1;
+  double sx = 0, sy = 0;
+  for (int y = 0; y < mask.height; ++y) {
+    const uint8_t* row = &mask.data[static_cast<size_t>(y) * mask.width * mask.channels];
+    for (int x = 0; x < mask.width; ++x) {
+      if (row[x * mask.channels] < 128) continue;
+      ++m.area, sx += x, sy += y;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  if (m.area == 0) return m;
+  m.centroid_x = sx / m.area + 0.5, m.centroid_y = sy / m.area + 0.5;
+  m.box_x = x0, m.box_y = y0, m.box_width = x1 - x0 + 1, m.box_height = y1 - y0 + 1;
+  return m;
+}
+
+Image CleanMask(const Image& mask, double max_hole_fraction) {
+  cv::Mat bin, joined;
+  cv::compare(View(mask), 128, bin, cv::CMP_GE);
+  // Components are found on the mask dilated by one pixel, so a part cut
+  // off by a one- or two-pixel gap (a neck whose colour matches the
+  // backdrop) still belongs to the animal; only the mask's own pixels are kept.
+  // A closing first mends one-pixel cracks (where the animal crosses a sharp
+  // background edge, the edge-tolerant difference loses a line).
+  const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::morphologyEx(bin, bin, cv::MORPH_CLOSE, k3);
+  cv::dilate(bin, joined, k3);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(joined, labels, stats, centroids, 8, CV_32S);
+  if (n <= 1) return Image::Zeros(mask.width, mask.height, 1);
+  int best = 1;
+  for (int i = 2; i < n; ++i)
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+  cv::Mat keep = (labels == best) & bin;
+  const int area = cv::countNonZero(keep);
+  // Holes: background components (4-connected, the dual of 8-connected
+  // foreground) that do not touch the frame border.
+  cv::Mat holes_in;
+  cv::bitwise_not(keep, holes_in);
+  const int nh = cv::connectedComponentsWithStats(holes_in, labels, stats, centroids, 4, CV_32S);
+  const double max_hole = max_hole_fraction * area;
+  std::vector<uint8_t> fill(nh, 0);
+  for (int i = 1; i < nh; ++i) {
+    const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    const bool border = x == 0 || y == 0 || x + w == mask.width || y + h == mask.height;
+    fill[i] = !border && stats.at<int>(i, cv::CC_STAT_AREA) <= max_hole;
+  }
+  for (int y = 0; y < keep.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uint8_t* k = keep.ptr<uint8_t>(y);
+    for (int x = 0; x < keep.cols; ++x)
+      if (fill[l[x]]) k[x] = 255;
+  }
+  return FromMat(keep);
+}
+
+Result<Image> SubtractBackground(const Image& frame, const Image& background, int threshold,
+                                 bool suppress_shadows) {
+  if (frame.width != background.width || frame.height != background.height || frame.channels != 3 ||
+      background.channels != 3)
+    return InvalidArgument("background is " + std::to_string(background.width) + "x" +
+                           std::to_string(background.height) + ", frames are " +
+                           std::to_string(frame.width) + "x" + std::to_string(frame.height));
+  // The difference is taken to the range of the background over a 3x3
+  // neighbourhood, not to the pixel itself: the video's compression (4:2:0
+  // chroma, blocking) moves sharp background edges by a pixel, which would
+  // otherwise light up every edge of the plate (the horizon line).
+  cv::Mat lo, hi;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::erode(View(background), lo, kernel);
+  cv::dilate(View(background), hi, kernel);
+  Image mask = Image::Zeros(frame.width, frame.height, 1);
+  const size_t n = static_cast<size_t>(frame.width) * frame.height;
+  const uint8_t* f = frame.data.data();
+  const uint8_t* b = background.data.data();
+  const uint8_t* l = lo.ptr<uint8_t>(0);
+  const uint8_t* h = hi.ptr<uint8_t>(0);
+  // A hand-written loop: one pass computing the difference and the shadow
+  // test together is cheaper than the chain of cv:: calls it would take.
+  for (size_t i = 0; i < n; ++i, f += 3, b += 3, l += 3, h += 3) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max({d, int{f[c]} - int{h[c]}, int{l[c]} - int{f[c]}});
+    if (d <= threshold) continue;
+    if (suppress_shadows) {
+      const int bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+      const int fb = f[0] * b[0] + f[1] * b[1] + f[2] * b[2];
+      const double r = bb > 0 ? static_cast<double>(fb) / bb : 0;
+      if (r > 0.35 && r < 0.95) {
+        double e = 0;  // distance from the darkened background colour
+        for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(f[c] - r * b[c]));
+        if (e < 0.25 * threshold * r + 3) continue;
+      }
+    }
+    mask.data[i] = 255;
+  }
+  return mask;
+}
+
+Image CropSilhouette(const Image& mask, double cx, double cy, double crop_width, double crop_height,
+                     int out_width, int out_height, double sigma) {
+  cv::Mat src;
+  View(mask).convertTo(src, CV_32F, 1.0 / 255.0);
+  const double sx = crop_width / out_width, sy = crop_height / out_height;
+  if (sx > 1.5 || sy > 1.5) {
+    // Shrinking a lot: low-pass first so thin legs are averaged, not skipped.
+    cv::GaussianBlur(src, src, cv::Size(0, 0), std::max(0.3, 0.5 * sx), std::max(0.3, 0.5 * sy));
+  }
+  // Output pixel centre u + 0.5 maps to source cx + (u + 0.5 - W/2) * sx;
+  // source index = continuous coordinate - 0.5.
+  cv::Matx23d m(sx, 0, cx + (0.5 - out_width / 2.0) * sx - 0.5, 0, sy,
+                cy + (0.5 - out_height / 2.0) * sy - 0.5);
+  cv::Mat crop;
+  cv::warpAffine(src, crop, m, cv::Size(out_width, out_height),
+                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
+  cv::Mat bin;
+  cv::threshold(crop, bin, 0.5, 1.0, cv::THRESH_BINARY);
+  if (sigma > 0) cv::GaussianBlur(bin, bin, cv::Size(0, 0), sigma, sigma, cv::BORDER_CONSTANT);
+  cv::Mat out;
+  bin.convertTo(out, CV_8U, 255.0);
+  return FromMat(out);
+}
+
+}  // namespace keyanim

@@ -1,0 +1,369 @@
+// ExtractSilhouettes: choosing the segmentation, the passes over the clip,
+// and the clip-wide crop. Plain C++: the OpenCV work sits behind
+// segmentation.h and background_model.h.
+#include "keyanim/video/silhouettes.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+
+#include "background_model.h"
+#include "keyanim/base/file_util.h"
+#include "keyanim/video/frame_source.h"
+#include "keyanim/video/segmentation.h"
+
+namespace keyanim {
+namespace {
+
+namespace fs = std::filesystem;
+using Offset = std::array<double, 2>;
+
+// Keeps between n and 2n frames evenly spread over a clip of unknown length:
+// every `stride`-th frame is kept, and when 2n are held every other one is
+// dropped and the stride doubles. Memory is bounded by 2n frames.
+class FrameSampler {
+ public:
+  explicit FrameSampler(int n) : n_(n) {}
+  void Add(int index, const Image& frame) {
+    if (index % stride_ != 0) return;
+    frames_.push_back(frame), indices_.push_back(index);
+    if (static_cast<int>(frames_.size()) < 2 * n_) return;
+    size_t keep = 0;
+    for (size_t i = 0; i < frames_.size(); i += 2, ++keep) {
+      if (keep != i) frames_[keep] = std::move(frames_[i]);  // no self-move
+      indices_[keep] = indices_[i];
+    }
+    frames_.resize(keep), indices_.resize(keep);
+    stride_ *= 2;
+  }
+  std::vector<const Image*> Frames() const {
+    std::vector<const Image*> out;
+    for (const Image& f : frames_) out.push_back(&f);
+    return out;
+  }
+  const std::vector<int>& indices() const { return indices_; }
+
+ private:
+  int n_, stride_ = 1;
+  std::vector<Image> frames_;
+  std::vector<int> indices_;
+};
+
+// Decoded frames kept for the second pass while they fit the budget.
+struct FrameCache {
+  int64_t budget = 0, bytes = 0;
+  bool complete = true;  // false once a frame did not fit: decode again
+  std::vector<Image> frames;
+  void Add(const Image& f) {
+    if (!complete) return;
+    bytes += static_cast<int64_t>(f.data.size());
+    if (bytes > budget) {
+      complete = false;
+      frames.clear();
+      frames.shrink_to_fit();
+      return;
+    }
+    frames.push_back(f);
+  }
+};
+
+// What the first pass learns, and what the second pass segments with.
+struct Plan {
+  SilhouetteMethod method = SilhouetteMethod::kBackground;
+  std::string background_path;  // given background, if any
+  Image background;             // fixed camera: given or median
+  internal::Mosaic mosaic;      // pan
+  internal::ColorModel color;   // color (fitted on frame 0 in the second pass)
+  bool color_fitted = false;
+  std::vector<Offset> offsets;  // per frame, pan only
+  FrameCache cache;
+};
+
+void Report(const ProgressFn& progress, double fraction, const char* label) {
+  if (progress) progress(std::clamp(fraction, 0.0, 1.0), label);
+}
+
+double Fraction(const FrameSource& src, int done) {
+  const int n = src.frame_count_hint();
+  return n > 0 ? std::min(1.0, static_cast<double>(done) / n) : 0.5;
+}
+
+std::string SiblingBackground(const std::string& input) {
+  // A video's folder, or an image folder's parent (lexically_normal drops a
+  // trailing '/' so "frames/" still has the clip folder as its parent).
+  fs::path p = fs::path(input).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  const fs::path dir = p.parent_path();
+  const fs::path bg = (dir.empty() ? fs::path(".") : dir) / "background.png";
+  std::error_code ec;
+  return fs::exists(bg, ec) ? bg.string() : std::string();
+}
+
+// Pass 1 for the median and pan methods: camera offsets (when `track`),
+// evenly spread samples for the background, and the frame cache.
+Status Scan(FrameSource& src, bool track, Plan* plan, FrameSampler* sampler,
+            const ProgressFn& progress, double share) {
+  Image frame, previous;
+  Offset camera{0, 0};
+  for (int i = 0;; ++i) {
+    KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
+    if (!got) break;
+    if (track) {
+      if (i > 0) {
+        KEYANIM_ASSIGN_OR_RETURN(Translation t, EstimateTranslation(previous, frame));
+        // Background content moved by t: the frame origin moved by -t.
+        camera = {camera[0] - t.dx, camera[1] - t.dy};
+      }
+      plan->offsets.push_back(camera);
+      std::swap(previous, frame);
+      sampler->Add(i, previous);
+      plan->cache.Add(previous);
+    } else {
+      sampler->Add(i, frame);
+      plan->cache.Add(frame);
+    }
+    Report(progress, share * Fraction(src, i + 1), "silhouettes: scanning");
+  }
+  return Status::Ok();
+}
+
+double MotionRange(const std::vector<Offset>& offsets) {
+  double lo[2] = {0, 0}, hi[2] = {0, 0};
+  for (const Offset& o : offsets)
+    for (int c = 0; c < 2; ++c) lo[c] = std::min(lo[c], o[c]), hi[c] = std::max(hi[c], o[c]);
+  return std::max(hi[0] - lo[0], hi[1] - lo[1]);
+}
+
+// Decides the method and runs the first pass where the method needs one.
+Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptions& options,
+               Plan* plan, const ProgressFn& progress) {
+  plan->cache.budget = options.frame_cache_bytes;
+  SilhouetteMethod m = options.method;
+  if (m == SilhouetteMethod::kColor) return (plan->method = m, Status::Ok());
+  std::string bg = options.background_path;
+  if (bg.empty() && m != SilhouetteMethod::kPan) bg = SiblingBackground(input);
+  if (!bg.empty() && m != SilhouetteMethod::kPan) {
+    KEYANIM_ASSIGN_OR_RETURN(plan->background, ReadImage(bg, 3));
+    if (plan->background.width != src.width() || plan->background.height != src.height())
+      return InvalidArgument(bg + ": background is " + std::to_string(plan->background.width) +
+                             "x" + std::to_string(plan->background.height) + ", " +
+                             BaseName(src.path()) + " frames are " + std::to_string(src.width()) +
+                             "x" + std::to_string(src.height()));
+    plan->method = SilhouetteMethod::kBackground, plan->background_path = bg;
+    return Status::Ok();
+  }
+  const bool track = m != SilhouetteMethod::kBackground;
+  FrameSampler sampler(options.background_samples);
+  KEYANIM_RETURN_IF_ERROR(Scan(src, track, plan, &sampler, progress, 0.4));
+  if (m == SilhouetteMethod::kAuto)
+    m = MotionRange(plan->offsets) > options.pan_min_motion_px ? SilhouetteMethod::kPan
+                                                               : SilhouetteMethod::kBackground;
+  plan->method = m;
+  if (m == SilhouetteMethod::kBackground) {
+    plan->background = internal::MedianImage(sampler.Frames());
+    return Status::Ok();
+  }
+  std::vector<Offset> sample_offsets;
+  for (int i : sampler.indices()) sample_offsets.push_back(plan->offsets[i]);
+  plan->mosaic = internal::BuildMosaic(sampler.Frames(), sample_offsets);
+  return Status::Ok();
+}
+
+Result<Image> Segment(const Image& frame, int index, const SilhouetteOptions& options, Plan* plan) {
+  switch (plan->method) {
+    case SilhouetteMethod::kColor:
+      if (!plan->color_fitted) {
+        KEYANIM_ASSIGN_OR_RETURN(
+            plan->color, internal::FitColorModel(frame, options.color_clusters, options.hint_color,
+                                                 options.hint_x, options.hint_y));
+        plan->color_fitted = true;
+      }
+      return internal::ColorMask(frame, plan->color);
+    case SilhouetteMethod::kPan: {
+      const Offset& o = plan->offsets[index];
+      const Image window =
+          internal::MosaicWindow(plan->mosaic, o[0], o[1], frame.width, frame.height);
+      return SubtractBackground(frame, window, options.diff_threshold, options.suppress_shadows);
+    }
+    default:
+      return SubtractBackground(frame, plan->background, options.diff_threshold,
+                                options.suppress_shadows);
+  }
+}
+
+// The mask inside its bounding box: what the crop needs, at a fraction of a
+// full frame's memory.
+struct BoxMask {
+  int x = 0, y = 0;
+  Image mask;
+};
+
+BoxMask CutBox(const Image& mask, const MaskMoments& m) {
+  BoxMask b{m.box_x, m.box_y, Image::Zeros(m.box_width, m.box_height, 1)};
+  for (int y = 0; y < m.box_height; ++y)
+    std::copy_n(&mask.data[static_cast<size_t>(y + m.box_y) * mask.width + m.box_x], m.box_width,
+                &b.mask.data[static_cast<size_t>(y) * m.box_width]);
+  return b;
+}
+
+// Pass 2: segment, clean, measure every frame.
+Status SegmentAll(FrameSource& src, const SilhouetteOptions& options, Plan* plan, Silhouettes* out,
+                  std::vector<BoxMask>* boxes, const ProgressFn& progress) {
+  const bool from_cache = plan->cache.complete && !plan->cache.frames.empty();
+  if (!from_cache && src.position() != 0) KEYANIM_RETURN_IF_ERROR(src.Rewind());
+  const double start =
+      plan->method == SilhouetteMethod::kPan ||
+              (plan->background_path.empty() && plan->method == SilhouetteMethod::kBackground)
+          ? 0.4
+          : 0.0;
+  const int64_t min_area =
+      static_cast<int64_t>(std::ceil(options.min_area_fraction * src.width() * src.height()));
+  Image frame;
+  for (int i = 0;; ++i) {
+    const Image* f = &frame;
+    if (from_cache) {
+      if (i >= static_cast<int>(plan->cache.frames.size())) break;
+      f = &plan->cache.frames[i];
+    } else {
+      KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
+      if (!got) break;
+    }
+    if (plan->method == SilhouetteMethod::kPan && i >= static_cast<int>(plan->offsets.size()))
+      return DataLoss(src.FrameName(i) + ": more frames on the second read than the first");
+    KEYANIM_ASSIGN_OR_RETURN(Image raw, Segment(*f, i, options, plan));
+    const Image mask = CleanMask(raw, options.max_hole_fraction);
+    const MaskMoments m = ComputeMaskMoments(mask);
+    if (m.area < std::max<int64_t>(1, min_area))
+      return FailedPrecondition(src.FrameName(i) + ": no animal found (mask of " +
+                                std::to_string(m.area) + " px, need " +
+                                std::to_string(std::max<int64_t>(1, min_area)) + ")");
+    if (options.on_mask) KEYANIM_RETURN_IF_ERROR(options.on_mask(i, mask));
+    SilhouetteFrame rec{m.centroid_x, m.centroid_y, m.box_x, m.box_y, m.box_width,
+                        m.box_height, m.area,       0,       0};
+    if (plan->method == SilhouetteMethod::kPan)
+      rec.camera_x = plan->offsets[i][0], rec.camera_y = plan->offsets[i][1];
+    out->frames.push_back(rec);
+    boxes->push_back(CutBox(mask, m));
+    Report(progress, start + (1 - start) * 0.95 * Fraction(src, i + 1), "silhouettes");
+  }
+  if (out->frames.empty()) return FailedPrecondition(src.path() + ": no frames");
+  return Status::Ok();
+}
+
+// One crop size for the clip: the largest extent of any mask around its
+// centroid, grown by the margin, widened to the output's aspect ratio.
+void ChooseCrop(const SilhouetteOptions& options, Silhouettes* s) {
+  double half_w = 1, half_h = 1;
+  for (const SilhouetteFrame& f : s->frames) {
+    half_w = std::max({half_w, f.centroid_x - f.box_x, f.box_x + f.box_width - f.centroid_x});
+    half_h = std::max({half_h, f.centroid_y - f.box_y, f.box_y + f.box_height - f.centroid_y});
+  }
+  double w = 2 * half_w * (1 + options.margin), h = 2 * half_h * (1 + options.margin);
+  const double aspect = static_cast<double>(options.width) / options.height;
+  if (w / h < aspect)
+    w = h * aspect;
+  else
+    h = w / aspect;
+  s->crop_width = w, s->crop_height = h;
+}
+
+}  // namespace
+
+std::string MethodName(SilhouetteMethod method) {
+  switch (method) {
+    case SilhouetteMethod::kAuto:
+      return "auto";
+    case SilhouetteMethod::kColor:
+      return "color";
+    case SilhouetteMethod::kBackground:
+      return "background";
+    case SilhouetteMethod::kPan:
+      return "pan";
+  }
+  return "auto";
+}
+
+Result<SilhouetteMethod> ParseMethod(const std::string& name) {
+  for (SilhouetteMethod m : {SilhouetteMethod::kAuto, SilhouetteMethod::kColor,
+                             SilhouetteMethod::kBackground, SilhouetteMethod::kPan})
+    if (name == MethodName(m)) return m;
+  return InvalidArgument("unknown silhouette method '" + name +
+                         "' (expected auto, color, background or pan)");
+}
+
+Status SilhouetteOptions::Validate() const {
+  auto bad = [](const std::string& what) { return InvalidArgument("silhouette options: " + what); };
+  if (width < 4 || height < 4 || width > 4096 || height > 4096)
+    return bad("size " + std::to_string(width) + "x" + std::to_string(height) +
+               " out of range (4..4096)");
+  if (!(blur_sigma >= 0) || blur_sigma > 100) return bad("blur sigma must be in [0, 100]");
+  if (!(margin >= 0) || margin > 5) return bad("margin must be in [0, 5]");
+  if (color_clusters < 2 || color_clusters > 16) return bad("color clusters must be in 2..16");
+  if (diff_threshold < 1 || diff_threshold > 254) return bad("threshold must be in 1..254");
+  if (!(min_area_fraction >= 0) || min_area_fraction >= 1) return bad("min area fraction");
+  if (!(max_hole_fraction >= 0)) return bad("max hole fraction must be >= 0");
+  if (background_samples < 3) return bad("background samples must be >= 3");
+  for (int c : hint_color)
+    if (c > 255) return bad("hint colour components must be in 0..255");
+  if (method == SilhouetteMethod::kPan && !background_path.empty())
+    return bad("a background image cannot be used with the pan method");
+  return Status::Ok();
+}
+
+Status Silhouettes::Validate() const {
+  if (images.size() != frames.size())
+    return FailedPrecondition(std::to_string(images.size()) + " silhouettes but " +
+                              std::to_string(frames.size()) + " frame records");
+  if (width <= 0 || height <= 0) return FailedPrecondition("silhouette size is not positive");
+  for (size_t i = 0; i < images.size(); ++i)
+    if (images[i].width != width || images[i].height != height || images[i].channels != 1 ||
+        images[i].data.size() != static_cast<size_t>(width) * height)
+      return FailedPrecondition("silhouette " + std::to_string(i) + " is not " +
+                                std::to_string(width) + "x" + std::to_string(height) + " grey");
+  if (method == SilhouetteMethod::kAuto)
+    return FailedPrecondition("method must be the one that ran, not auto");
+  return Status::Ok();
+}
+
+Result<Silhouettes> ExtractSilhouettes(const std::string& input, const SilhouetteOptions& options,
+                                       const ProgressFn& progress) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> src, FrameSource::Open(input));
+  Plan plan;
+  KEYANIM_RETURN_IF_ERROR(Prepare(*src, input, options, &plan, progress));
+  Silhouettes s;
+  s.source = input, s.method = plan.method, s.background = plan.background_path;
+  s.width = options.width, s.height = options.height, s.blur_sigma = options.blur_sigma;
+  s.frame_width = src->width(), s.frame_height = src->height();
+  std::vector<BoxMask> boxes;
+  KEYANIM_RETURN_IF_ERROR(SegmentAll(*src, options, &plan, &s, &boxes, progress));
+  plan = Plan();  // the cache and the mosaic are no longer needed
+  ChooseCrop(options, &s);
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    const SilhouetteFrame& f = s.frames[i];
+    s.images.push_back(CropSilhouette(boxes[i].mask, f.centroid_x - boxes[i].x,
+                                      f.centroid_y - boxes[i].y, s.crop_width, s.crop_height,
+                                      s.width, s.height, s.blur_sigma));
+    boxes[i].mask = Image();
+  }
+  Report(progress, 1.0, "silhouettes");
+  KEYANIM_RETURN_IF_ERROR(s.Validate());
+  return s;
+}
+
+Result<double> MaskIoU(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height)
+    return InvalidArgument("masks of different sizes (" + std::to_string(a.width) + "x" +
+                           std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                           std::to_string(b.height) + ")");
+  int64_t inter = 0, uni = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const bool p = a.at(x, y, 0) >= 128, q = b.at(x, y, 0) >= 128;
+      inter += p && q, uni += p || q;
+    }
+  return uni == 0 ? 1.0 : static_cast<double>(inter) / uni;
+}
+
+}  // namespace keyanim
