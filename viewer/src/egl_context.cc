@@ -32,9 +32,19 @@ class EglContext : public GlContext {
 
 Result<std::unique_ptr<GlContext>> CreateHeadlessGlContext() {
   if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) return FailedPrecondition("EGL: cannot load libEGL");
+  // Without a display glad only knows EGL 1.4's core entry points, so
+  // eglGetPlatformDisplay (1.5) and its EXT twin come from eglGetProcAddress;
+  // the plain eglGetDisplay would pick X11 or fail without a display server.
   EGLDisplay display = EGL_NO_DISPLAY;
-  if (eglGetPlatformDisplay)
-    display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  using GetPlatformDisplayFn = EGLDisplay (*)(EGLenum, void*, const EGLAttrib*);
+  using GetPlatformDisplayExtFn = EGLDisplay (*)(EGLenum, void*, const EGLint*);
+  if (auto f = reinterpret_cast<GetPlatformDisplayFn>(eglGetProcAddress("eglGetPlatformDisplay")))
+    display = f(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (display == EGL_NO_DISPLAY) {
+    if (auto f = reinterpret_cast<GetPlatformDisplayExtFn>(
+            eglGetProcAddress("eglGetPlatformDisplayEXT")))
+      display = f(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  }
   if (display == EGL_NO_DISPLAY) display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
   EGLint major = 0, minor = 0;
   if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
@@ -47,17 +57,20 @@ Result<std::unique_ptr<GlContext>> CreateHeadlessGlContext() {
   EGLint count = 0;
   eglChooseConfig(display, config_attribs, &config, 1, &count);
   if (!eglBindAPI(EGL_OPENGL_API)) return FailedPrecondition("EGL: cannot bind the OpenGL API");
-  const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+  const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                3,
+                                EGL_CONTEXT_MINOR_VERSION,
+                                3,
                                 EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  EGLContext context =
-      eglCreateContext(display, count > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, ctx_attribs);
+                                EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                EGL_NONE};
+  EGLContext context = eglCreateContext(display, count > 0 ? config : EGL_NO_CONFIG_KHR,
+                                        EGL_NO_CONTEXT, ctx_attribs);
   if (context == EGL_NO_CONTEXT) {
     eglTerminate(display);
     return FailedPrecondition("EGL: cannot create an OpenGL 3.3 core context");
   }
-  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) ||
-      !gladLoaderLoadGL()) {
+  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) || !gladLoaderLoadGL()) {
     eglDestroyContext(display, context);
     eglTerminate(display);
     return FailedPrecondition("EGL: cannot make the context current or load OpenGL");
