@@ -1,0 +1,43 @@
+// Pieces shared by the predict, evaluate and run commands (not a public API).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "keyanim/anim/key_poses.h"
+#include "keyanim/plugin/predict_command.h"
+#include "keyanim/rig/rig.h"
+#include "keyanim/video/silhouettes.h"
+
+namespace keyanim {
+
+// What the key model needs from an analysis model: the per-frame
+// projections P (n x nv, Fourier-filtered when the model was) and the fps.
+struct ModelInput {
+  Eigen::MatrixXd projections;
+  double fps = 30.0;
+};
+// `model_path`: a model file (keyanim analyze) or a silhouettes folder
+// (keyanim silhouettes --out DIR), analysed with analyze's defaults.
+Result<ModelInput> LoadModelInput(const std::string& model_path);
+// Silhouettes analysed like `keyanim analyze`: PCA to 95 % energy, then
+// (fourier) a Fourier filter keeping the two strongest peaks per trajectory.
+Result<ModelInput> ModelInputFromSilhouettes(const Silhouettes& silhouettes, bool fourier);
+
+struct PredictionOutputs {
+  Prediction prediction;
+  double condition = 0;  // of the key set's design block
+};
+
+// Key weights (model/key_model.h) then the blend of the key poses.
+Result<PredictionOutputs> BuildPrediction(const Rig& rig, const Eigen::MatrixXd& projections,
+                                          const KeyPoses& keys, const std::string& variant,
+                                          const std::string& blend, double fps);
+
+// OUT.glb, OUT.bvh, OUT.params.json, OUT.params.csv; on error none is left.
+Status WritePredictionFiles(const std::string& out, const Rig& rig, const PredictionOutputs& result,
+                            const KeyPoses& keys, const PredictCommandOptions& options,
+                            std::vector<std::string>* written);
+
+}  // namespace keyanim
