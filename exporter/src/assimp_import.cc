@@ -1,0 +1,513 @@
+// Rig import through Assimp 5.2.5: glTF 2.0 (.glb/.gltf), FBX (binary, as
+// Blender 3.4 writes it) and COLLADA into core's Rig.
+//
+// Output frame: keyanim model space (skeleton.h): right-handed, +Y up, the model
+// faces +Z, its left side is +X, lengths in the rig's units (those of its glb).
+// Each format's conversion (axis_conventions.cc, docs/rig_import.md):
+//   glTF     identity (the spec's frame is keyanim's).
+//   FBX      basis from the GlobalSettings header (X = CoordAxis, Y = UpAxis,
+//            Z = FrontAxis, with signs), lengths x UnitScaleFactor / 100 (FBX
+//            centimetres -> metres = glb units). Blender's own axis conversion
+//            and x100 sit in the "Armature" object's transform; that node is
+//            not a joint and is folded into the root joints.
+//   COLLADA  Assimp already rotates Z_UP files to Y up and applies <unit meter>.
+// Joints: the bones of the skins, plus every other node below the skeleton's
+// container node (the lowest common ancestor of the bones, or its parent when
+// that ancestor is itself a bone) whose subtree holds no unskinned mesh: this
+// keeps unweighted joints (placeholders, IK roots) that some exporters (Blender's
+// COLLADA) do not list as bones. The container and its ancestors ("Armature",
+// the scene root) are folded into the root joints' transforms. Order: bones in
+// skin order (for a glb that is the node order of the skin), then the other
+// joints in depth-first order. Names: the file's node names; for COLLADA we ask
+// Assimp for the <node name> attribute (Blender keeps the bone name there,
+// e.g. "Fox_Tail4.001", while its ids are "Armature_Fox_Tail4_001").
+// Rest pose = bind pose: from the skin's inverse bind matrices where a joint has
+// one (FBX node transforms hold the pose at the exporter's current frame, not
+// the rest), else from the node transform relative to its parent.
+// Scale: joint frames carry no scale; the unit scale goes into translations.
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "assimp_internal.h"
+#include "keyanim/exporter/format.h"
+#include "keyanim/exporter/rig_import.h"
+
+namespace keyanim {
+namespace ai = assimp_internal;
+
+namespace assimp_internal {
+
+Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d e;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return e;
+}
+
+Eigen::Matrix4d NodeWorld(const aiNode* node) {
+  Eigen::Matrix4d world = Eigen::Matrix4d::Identity();
+  for (const aiNode* n = node; n != nullptr; n = n->mParent)
+    world = ToEigen(n->mTransformation) * world;
+  return world;
+}
+
+Transform LocalToModel(const SceneSkeleton& skel, int joint, const Eigen::Matrix4d& root_parent,
+                       const Transform& file_local) {
+  if (skel.skeleton.parents[joint] >= 0) {
+    Transform t = file_local;
+    t.translation *= skel.chain_scale[joint];
+    return t;
+  }
+  Transform t = Transform::FromMatrix(root_parent * file_local.Matrix());
+  t.scale /= skel.chain_scale[joint];
+  return t;
+}
+
+}  // namespace assimp_internal
+
+namespace {
+
+double UniformScale(const Eigen::Matrix4d& m) {
+  return std::cbrt(std::abs(m.topLeftCorner<3, 3>().determinant()));
+}
+
+// The matrix with its linear part's scale removed (columns normalised).
+Eigen::Matrix4d WithoutScale(Eigen::Matrix4d m) {
+  for (int c = 0; c < 3; ++c) {
+    const double n = m.block<3, 1>(0, c).norm();
+    if (n > 0) m.block<3, 1>(0, c) /= n;
+  }
+  return m;
+}
+
+const aiNode* FindNode(const std::map<std::string, const aiNode*>& by_name,
+                       const std::string& name) {
+  auto it = by_name.find(name);
+  return it == by_name.end() ? nullptr : it->second;
+}
+
+void IndexNodes(const aiNode* node, std::map<std::string, const aiNode*>* by_name,
+                std::vector<const aiNode*>* dfs) {
+  by_name->emplace(node->mName.C_Str(), node);  // first occurrence wins
+  dfs->push_back(node);
+  for (unsigned i = 0; i < node->mNumChildren; ++i) IndexNodes(node->mChildren[i], by_name, dfs);
+}
+
+bool IsAncestorOrSelf(const aiNode* ancestor, const aiNode* node) {
+  for (const aiNode* n = node; n != nullptr; n = n->mParent)
+    if (n == ancestor) return true;
+  return false;
+}
+
+const aiNode* LowestCommonAncestor(const std::vector<const aiNode*>& nodes) {
+  const aiNode* lca = nodes.front();
+  for (const aiNode* n : nodes)
+    while (!IsAncestorOrSelf(lca, n)) lca = lca->mParent;
+  return lca;
+}
+
+struct Anchors {
+  std::vector<std::string> bone_names;  // in skin order, first mesh first
+  std::vector<const aiNode*> nodes;     // bone nodes, or animated nodes for skinless files
+};
+
+Result<Anchors> FindAnchors(const aiScene& scene,
+                            const std::map<std::string, const aiNode*>& by_name,
+                            const std::string& path, const RigImportOptions& options) {
+  Anchors a;
+  std::set<std::string> seen;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+    for (unsigned b = 0; b < scene.mMeshes[m]->mNumBones; ++b) {
+      const std::string name = scene.mMeshes[m]->mBones[b]->mName.C_Str();
+      if (!seen.insert(name).second) continue;
+      const aiNode* node = FindNode(by_name, name);
+      if (node == nullptr)
+        return DataLoss(path + ": skin bone '" + name + "' has no node in the scene");
+      a.bone_names.push_back(name);
+      a.nodes.push_back(node);
+    }
+  if (!a.nodes.empty()) return a;
+  if (options.require_skin)
+    return FailedPrecondition(path + ": no skin: none of its " + std::to_string(scene.mNumMeshes) +
+                              " mesh(es) is bound to a skeleton");
+  for (unsigned i = 0; i < scene.mNumAnimations; ++i)
+    for (unsigned c = 0; c < scene.mAnimations[i]->mNumChannels; ++c)
+      if (const aiNode* node =
+              FindNode(by_name, scene.mAnimations[i]->mChannels[c]->mNodeName.C_Str()))
+        a.nodes.push_back(node);
+  if (a.nodes.empty())
+    return FailedPrecondition(path + ": no skeleton: no skin and no animated node");
+  return a;
+}
+
+bool SubtreeHasMesh(const aiNode* node) {
+  if (node->mNumMeshes > 0) return true;
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    if (SubtreeHasMesh(node->mChildren[i])) return true;
+  return false;
+}
+
+bool SubtreeHas(const aiNode* node, const std::set<const aiNode*>& set) {
+  if (set.count(node)) return true;
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    if (SubtreeHas(node->mChildren[i], set)) return true;
+  return false;
+}
+
+// Joint nodes in output order (see the top of the file).
+std::vector<const aiNode*> CollectJoints(const Anchors& anchors,
+                                         const std::vector<const aiNode*>& dfs,
+                                         const aiNode** container) {
+  const std::set<const aiNode*> anchor_set(anchors.nodes.begin(), anchors.nodes.end());
+  const aiNode* lca = LowestCommonAncestor(anchors.nodes);
+  *container = anchor_set.count(lca) ? lca->mParent : lca;
+  std::vector<const aiNode*> joints;
+  std::set<const aiNode*> chosen;
+  for (const aiNode* n : anchors.nodes)
+    if (chosen.insert(n).second) joints.push_back(n);
+  for (const aiNode* n : dfs) {
+    if (n == *container || chosen.count(n)) continue;
+    if (*container != nullptr ? !IsAncestorOrSelf(*container, n) : !IsAncestorOrSelf(lca, n))
+      continue;
+    if (SubtreeHas(n, anchor_set) || !SubtreeHasMesh(n)) {
+      joints.push_back(n);
+      chosen.insert(n);
+    }
+  }
+  return joints;
+}
+
+// Model-space bind matrices (scale removed) of the bones, from the first mesh
+// that lists each.
+std::map<const aiNode*, Eigen::Matrix4d> BindMatrices(
+    const aiScene& scene, const std::map<std::string, const aiNode*>& by_name,
+    const std::map<const aiMesh*, Eigen::Matrix4d>& mesh_to_model) {
+  std::map<const aiNode*, Eigen::Matrix4d> bind;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    auto it = mesh_to_model.find(mesh);
+    if (it == mesh_to_model.end()) continue;
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const aiNode* node = FindNode(by_name, mesh->mBones[b]->mName.C_Str());
+      if (node == nullptr || bind.count(node)) continue;
+      const Eigen::Matrix4d offset = ai::ToEigen(mesh->mBones[b]->mOffsetMatrix);
+      bind[node] = WithoutScale(it->second * offset.inverse());
+    }
+  }
+  return bind;
+}
+
+struct SkeletonInputs {
+  std::vector<const aiNode*> joints;
+  std::map<const aiNode*, Eigen::Matrix4d> bind;
+  Eigen::Matrix4d to_model;
+};
+
+ai::SceneSkeleton BuildSkeleton(const SkeletonInputs& in, const std::vector<const aiNode*>& dfs) {
+  ai::SceneSkeleton s;
+  const int n = static_cast<int>(in.joints.size());
+  std::map<const aiNode*, int> index;
+  for (int j = 0; j < n; ++j) index[in.joints[j]] = j;
+  s.nodes = in.joints;
+  s.skeleton.names.resize(n);
+  s.skeleton.parents.assign(n, -1);
+  s.skeleton.rest_local.resize(n);
+  s.root_parent.assign(n, Eigen::Matrix4d::Identity());
+  s.chain_scale.assign(n, 1.0);
+  for (int j = 0; j < n; ++j) {
+    const aiNode* node = in.joints[j];
+    s.skeleton.names[j] = node->mName.C_Str();
+    const aiNode* p = node->mParent;
+    while (p != nullptr && !index.count(p)) p = p->mParent;
+    if (p != nullptr) {
+      s.skeleton.parents[j] = index[p];
+    } else {
+      s.root_parent[j] = in.to_model * ai::NodeWorld(node->mParent);
+      s.chain_scale[j] = UniformScale(s.root_parent[j]);
+    }
+  }
+  // Rest model matrices, parents first (depth-first order of the scene).
+  std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> model(n);
+  for (const aiNode* node : dfs) {
+    auto it = index.find(node);
+    if (it == index.end()) continue;
+    const int j = it->second;
+    const int parent = s.skeleton.parents[j];
+    if (parent >= 0) s.chain_scale[j] = s.chain_scale[parent];
+    auto b = in.bind.find(node);
+    if (b != in.bind.end()) {
+      model[j] = b->second;
+    } else {
+      const Transform local = ai::LocalToModel(
+          s, j, s.root_parent[j], Transform::FromMatrix(ai::ToEigen(node->mTransformation)));
+      model[j] = parent >= 0 ? Eigen::Matrix4d(model[parent] * local.Matrix()) : local.Matrix();
+    }
+    const Eigen::Matrix4d local =
+        parent >= 0 ? Eigen::Matrix4d(model[parent].inverse() * model[j]) : model[j];
+    s.skeleton.rest_local[j] = Transform::FromMatrix(local);
+  }
+  return s;
+}
+
+// Nodes that instance each mesh (first instance) and the joint they hang under.
+struct MeshInstance {
+  const aiNode* node = nullptr;
+  int joint = -1;
+};
+
+void FillInfluences(const aiMesh& mesh, const std::map<std::string, int>& joint_index,
+                    int rigid_joint, SkinnedMesh* out) {
+  const int nv = static_cast<int>(mesh.mNumVertices);
+  out->influences.assign(nv, {});
+  if (mesh.mNumBones == 0) {
+    for (auto& v : out->influences) v.push_back({rigid_joint, 1.0});
+    return;
+  }
+  for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+    const aiBone* bone = mesh.mBones[b];
+    const int j = joint_index.at(bone->mName.C_Str());
+    for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+      const aiVertexWeight& vw = bone->mWeights[w];
+      if (vw.mVertexId < mesh.mNumVertices && (vw.mWeight > 0.0f || !std::isfinite(vw.mWeight)))
+        out->influences[vw.mVertexId].push_back({j, vw.mWeight});
+    }
+  }
+}
+
+// Sorts, merges duplicate joints, optionally limits and renormalises.
+int NormaliseInfluences(int max_influences, SkinnedMesh* mesh) {
+  int limited = 0;
+  for (auto& v : mesh->influences) {
+    std::sort(v.begin(), v.end(),
+              [](const SkinInfluence& a, const SkinInfluence& b) { return a.joint < b.joint; });
+    std::vector<SkinInfluence> merged;
+    for (const SkinInfluence& in : v) {
+      if (!merged.empty() && merged.back().joint == in.joint)
+        merged.back().weight += in.weight;
+      else
+        merged.push_back(in);
+    }
+    std::stable_sort(
+        merged.begin(), merged.end(),
+        [](const SkinInfluence& a, const SkinInfluence& b) { return a.weight > b.weight; });
+    if (max_influences > 0 && static_cast<int>(merged.size()) > max_influences) {
+      merged.resize(max_influences);
+      ++limited;
+    }
+    double sum = 0.0;
+    for (const SkinInfluence& in : merged) sum += in.weight;
+    if (sum > 0.0 && std::isfinite(sum))
+      for (SkinInfluence& in : merged) in.weight /= sum;
+    v = std::move(merged);
+  }
+  return limited;
+}
+
+SkinnedMesh ConvertMesh(const aiMesh& mesh, const Eigen::Matrix4d& to_model,
+                        const std::map<std::string, int>& joint_index, int rigid_joint,
+                        const RigImportOptions& options, RigImportReport* report) {
+  SkinnedMesh out;
+  out.name = mesh.mName.C_Str();
+  const int nv = static_cast<int>(mesh.mNumVertices);
+  const Eigen::Matrix3d linear = to_model.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d normal_matrix = linear.inverse().transpose();
+  out.positions.resize(nv, 3);
+  if (mesh.HasNormals()) out.normals.resize(nv, 3);
+  if (mesh.HasTextureCoords(0)) out.uvs.resize(nv, 2);
+  for (int v = 0; v < nv; ++v) {
+    const aiVector3D& p = mesh.mVertices[v];
+    out.positions.row(v) =
+        (linear * Eigen::Vector3d(p.x, p.y, p.z) + to_model.topRightCorner<3, 1>()).transpose();
+    if (mesh.HasNormals()) {
+      const aiVector3D& q = mesh.mNormals[v];
+      out.normals.row(v) =
+          (normal_matrix * Eigen::Vector3d(q.x, q.y, q.z)).normalized().transpose();
+    }
+    // Assimp's uv origin is bottom-left; keyanim keeps glTF's top-left (v down).
+    if (mesh.HasTextureCoords(0))
+      out.uvs.row(v) << mesh.mTextureCoords[0][v].x, 1.0 - mesh.mTextureCoords[0][v].y;
+  }
+  const bool mirrored = linear.determinant() < 0;
+  std::vector<Eigen::Vector3i> tris;
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices != 3) continue;  // points and lines of a mixed mesh
+    Eigen::Vector3i t(face.mIndices[0], face.mIndices[1], face.mIndices[2]);
+    if (mirrored) std::swap(t[1], t[2]);
+    tris.push_back(t);
+  }
+  out.triangles.resize(static_cast<int>(tris.size()), 3);
+  for (size_t i = 0; i < tris.size(); ++i)
+    out.triangles.row(static_cast<int>(i)) = tris[i].transpose();
+  if (tris.size() != mesh.mNumFaces && report)
+    report->warnings.push_back("mesh '" + out.name +
+                               "': " + std::to_string(mesh.mNumFaces - tris.size()) +
+                               " non-triangle faces (points/lines) skipped");
+  FillInfluences(mesh, joint_index, rigid_joint, &out);
+  const int limited = NormaliseInfluences(options.max_influences, &out);
+  if (limited > 0 && report)
+    report->warnings.push_back("mesh '" + out.name + "': " + std::to_string(limited) +
+                               " vertices had more than " + std::to_string(options.max_influences) +
+                               " influences; kept the strongest, renormalised");
+  return out;
+}
+
+unsigned ImportFlags(RigFormat format) {
+  // Triangulate only; no PreTransformVertices / OptimizeGraph (they would bake
+  // or drop joint nodes), no LimitBoneWeights (done here, with a warning), no
+  // PopulateArmatureData (only fills aiBone::mArmature/mNode, which we resolve
+  // by name ourselves). FBX and COLLADA arrive with one vertex per face corner:
+  // JoinIdenticalVertices restores shared vertices (glTF is already indexed and
+  // must keep its vertex count).
+  unsigned flags = aiProcess_Triangulate | aiProcess_ValidateDataStructure;
+  if (format != RigFormat::kGlb && format != RigFormat::kGltf)
+    flags |= aiProcess_JoinIdenticalVertices;
+  return flags;
+}
+
+std::string DisplayFormat(RigFormat format) {
+  switch (format) {
+    case RigFormat::kGlb:
+    case RigFormat::kGltf:
+      return "gltf";
+    case RigFormat::kFbxBinary:
+    case RigFormat::kFbxAscii:
+      return "fbx";
+    case RigFormat::kCollada:
+      return "collada";
+    default:
+      return "unknown";
+  }
+}
+
+Result<const aiScene*> ReadScene(Assimp::Importer* importer, const std::string& path,
+                                 RigFormat format, const RigImportOptions& options) {
+  importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  importer->SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
+  importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  const aiScene* scene = importer->ReadFile(path, ImportFlags(format));
+  if (scene == nullptr)
+    return DataLoss(path + ": cannot read as " + RigFormatName(format) + ": " +
+                    importer->GetErrorString());
+  if (scene->mRootNode == nullptr) return DataLoss(path + ": the file has no scene graph");
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) && options.require_skin)
+    return FailedPrecondition(path + ": no skin: the file has no mesh");
+  return scene;
+}
+
+Result<Rig> ImportRigImpl(const std::string& path, const RigImportOptions& options,
+                          RigImportReport* report) {
+  KEYANIM_ASSIGN_OR_RETURN(const RigFormat format, DetectRigFormat(path));
+  if (format == RigFormat::kUnknown)
+    return DataLoss(path + ": not a model: content is neither glTF 2.0, FBX nor COLLADA");
+  if (format == RigFormat::kGlb) KEYANIM_RETURN_IF_ERROR(ai::ValidateGlbContainer(path));
+  Assimp::Importer importer;
+  KEYANIM_ASSIGN_OR_RETURN(const aiScene* scene, ReadScene(&importer, path, format, options));
+
+  std::map<std::string, const aiNode*> by_name;
+  std::vector<const aiNode*> dfs;
+  IndexNodes(scene->mRootNode, &by_name, &dfs);
+  KEYANIM_ASSIGN_OR_RETURN(Anchors anchors, FindAnchors(*scene, by_name, path, options));
+  const ai::FileFrame frame = ai::ResolveFileFrame(*scene, format, path);
+  if (report)
+    for (const std::string& note : frame.notes) report->warnings.push_back(path + ": " + note);
+
+  const aiNode* container = nullptr;
+  SkeletonInputs inputs;
+  inputs.joints = CollectJoints(anchors, dfs, &container);
+  inputs.to_model = frame.to_model;
+  std::map<std::string, int> joint_index;
+  for (size_t j = 0; j < inputs.joints.size(); ++j)
+    joint_index[inputs.joints[j]->mName.C_Str()] = static_cast<int>(j);
+
+  // Mesh instances: the first node showing each mesh, and the joint above it.
+  std::map<const aiMesh*, Eigen::Matrix4d> mesh_to_model;
+  std::vector<std::pair<const aiMesh*, MeshInstance>> instances;
+  const bool gltf = format == RigFormat::kGlb || format == RigFormat::kGltf;
+  for (const aiNode* node : dfs)
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+      const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+      if (mesh_to_model.count(mesh)) continue;
+      MeshInstance inst{node, -1};
+      for (const aiNode* p = node; p != nullptr && inst.joint < 0; p = p->mParent)
+        if (auto it = joint_index.find(p->mName.C_Str());
+            it != joint_index.end() && inputs.joints[it->second] == p)
+          inst.joint = it->second;
+      // glTF ignores a skinned mesh node's transform: its vertices are in the
+      // space of the inverse bind matrices (the model).
+      mesh_to_model[mesh] = (gltf && mesh->mNumBones > 0)
+                                ? frame.to_model
+                                : Eigen::Matrix4d(frame.to_model * ai::NodeWorld(node));
+      instances.push_back({mesh, inst});
+    }
+  inputs.bind = BindMatrices(*scene, by_name, mesh_to_model);
+  ai::SceneSkeleton skel = BuildSkeleton(inputs, dfs);
+
+  Rig rig;
+  rig.source_path = path;
+  rig.source_format = DisplayFormat(format);
+  rig.source_up_axis = frame.up_axis;
+  rig.source_forward_axis = frame.forward_axis;
+  rig.unit_scale_applied = frame.unit_scale;
+  rig.skeleton = skel.skeleton;
+  const auto rest_model = rig.skeleton.RestModelMatrices();
+  for (const auto& [mesh, inst] : instances) {
+    if (mesh->mNumBones == 0 && inst.joint < 0) {
+      if (report)
+        report->warnings.push_back(path + ": mesh '" + mesh->mName.C_Str() +
+                                   "' is neither skinned nor under a joint; skipped");
+      continue;
+    }
+    SkinnedMesh m =
+        ConvertMesh(*mesh, mesh_to_model[mesh], joint_index, inst.joint, options, report);
+    m.inverse_bind.assign(rig.skeleton.num_joints(), Eigen::Matrix4d::Identity());
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const int j = joint_index.at(mesh->mBones[b]->mName.C_Str());
+      m.inverse_bind[j] = rest_model[j].inverse();
+    }
+    if (mesh->mNumBones == 0) m.inverse_bind[inst.joint] = rest_model[inst.joint].inverse();
+    rig.meshes.push_back(std::move(m));
+  }
+  if (options.require_skin && rig.meshes.empty())
+    return FailedPrecondition(path + ": no skin: no mesh is bound to the skeleton");
+
+  ai::AnimationContext context;
+  context.format = format;
+  context.path = path;
+  context.default_fps = options.default_fps;
+  context.model_size = rig.meshes.empty() ? 1.0 : std::max(rig.Size(), 1e-12);
+  context.container_name = container ? container->mName.C_Str() : "";
+  if (format == RigFormat::kCollada)
+    context.dae_action_names = ai::ReadColladaActionNames(path, context.container_name);
+  KEYANIM_ASSIGN_OR_RETURN(rig.clips, ai::SampleAnimations(*scene, skel, context, report));
+  KEYANIM_RETURN_IF_ERROR(rig.Validate());
+  return rig;
+}
+
+}  // namespace
+
+Result<Rig> ImportRig(const std::string& path, const RigImportOptions& options,
+                      RigImportReport* report) {
+  try {
+    return ImportRigImpl(path, options, report);
+  } catch (const std::exception& e) {
+    return DataLoss(path + ": import failed: " + e.what());
+  } catch (...) {
+    return DataLoss(path + ": import failed with an unknown exception");
+  }
+}
+
+}  // namespace keyanim

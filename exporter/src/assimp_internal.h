@@ -1,0 +1,81 @@
+// Internal to keyanim_exporter: the pieces of the Assimp rig import shared by
+// assimp_import.cc (skeleton, meshes), assimp_animation.cc (clips),
+// axis_conventions.cc (file frame -> keyanim model space) and glb_container.cc.
+// Not installed; includes Assimp types on purpose.
+#pragma once
+
+#include <assimp/scene.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "keyanim/base/status.h"
+#include "keyanim/base/transform.h"
+#include "keyanim/exporter/format.h"
+#include "keyanim/exporter/rig_import.h"
+#include "keyanim/rig/skeleton.h"
+
+namespace keyanim::assimp_internal {
+
+Eigen::Matrix4d ToEigen(const aiMatrix4x4& m);
+// Global (scene root to node) transform of `node`, in the file's units and axes.
+Eigen::Matrix4d NodeWorld(const aiNode* node);
+
+// How one file's world frame maps to keyanim model space (skeleton.h).
+struct FileFrame {
+  // model = to_model * file_world; a similarity (rotation, uniform scale).
+  Eigen::Matrix4d to_model = Eigen::Matrix4d::Identity();
+  std::string up_axis = "+Y";       // the file's up axis, in the file's own axes
+  std::string forward_axis = "+Z";  // the direction the model faces, in the file's axes
+  double unit_scale = 1.0;          // length factor included in to_model
+  std::vector<std::string> notes;   // what was resolved (for warnings)
+};
+
+// Reads the axis and unit metadata of an FBX / COLLADA / glTF scene (see the
+// top of assimp_import.cc for the conventions of each format).
+FileFrame ResolveFileFrame(const aiScene& scene, RigFormat format, const std::string& path);
+
+// Checks a .glb container (header, chunk lengths, JSON chunk parses) before
+// Assimp sees it: Assimp 5.2.5 accepts some truncated files and reads past the
+// end of others. Errors start with `path`.
+Status ValidateGlbContainer(const std::string& path);
+
+// The skeleton as found in the Assimp scene, in keyanim model space.
+struct SceneSkeleton {
+  Skeleton skeleton;                 // rest_local already in model space / units
+  std::vector<const aiNode*> nodes;  // the Assimp node of each joint
+  // Per joint: for roots, the model-space matrix of the (non-joint) parent
+  // node chain at rest, to_model * parent world; unused for other joints.
+  std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> root_parent;
+  // Per joint: uniform scale of its root's parent chain (file lengths below a
+  // root are multiplied by it to reach model units).
+  std::vector<double> chain_scale;
+};
+
+// Local joint transform from the file's local TRS: roots are composed with
+// `root_parent` (and its scale removed), other joints get their translation
+// scaled by `chain_scale`.
+Transform LocalToModel(const SceneSkeleton& skel, int joint, const Eigen::Matrix4d& root_parent,
+                       const Transform& file_local);
+
+struct AnimationContext {
+  RigFormat format = RigFormat::kUnknown;
+  std::string path;
+  double default_fps = 30.0;
+  double model_size = 1.0;                    // for the translation-channel threshold
+  std::vector<std::string> dae_action_names;  // COLLADA action names read from the file text
+  std::string container_name;                 // the non-joint node above the roots ("Armature")
+};
+
+// Every animation of the scene sampled per frame (see assimp_animation.cc).
+Result<std::vector<Clip>> SampleAnimations(const aiScene& scene, const SceneSkeleton& skel,
+                                           const AnimationContext& context,
+                                           RigImportReport* report);
+
+// Action names of a Blender COLLADA file, recovered from its <animation id>s
+// (Assimp names the merged animation after the armature).
+std::vector<std::string> ReadColladaActionNames(const std::string& path,
+                                                const std::string& container_name);
+
+}  // namespace keyanim::assimp_internal
