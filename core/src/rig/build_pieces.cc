@@ -174,6 +174,26 @@ JointPiece MakePiece(const Rig& rig, int joint, const std::vector<VertexRef>& ve
   return piece;
 }
 
+// A weighted joint that owns no vertex: the vertices it weighs with at least
+// half of its strongest weight, in its piece frame.
+Eigen::MatrixX3d InfluenceRegion(const Rig& rig, const Frames& frames, int joint) {
+  double strongest = 0.0;
+  for (const SkinnedMesh& mesh : rig.meshes)
+    for (const auto& in : mesh.influences) strongest = std::max(strongest, WeightOf(in, joint));
+  std::vector<Eigen::RowVector3d> pts;
+  for (size_t m = 0; m < rig.meshes.size(); ++m) {
+    const Eigen::Matrix4d& l = frames.local_from_model[m][joint];
+    for (int v = 0; v < rig.meshes[m].num_vertices(); ++v)
+      if (WeightOf(rig.meshes[m].influences[v], joint) >= 0.5 * strongest) {
+        const Eigen::Vector3d p = rig.meshes[m].positions.row(v).transpose();
+        pts.push_back((l.topLeftCorner<3, 3>() * p + l.topRightCorner<3, 1>()).transpose());
+      }
+  }
+  Eigen::MatrixX3d out(static_cast<int>(pts.size()), 3);
+  for (int i = 0; i < out.rows(); ++i) out.row(i) = pts[i];
+  return out;
+}
+
 }  // namespace
 
 Status PiecesOptions::Validate() const {
@@ -236,11 +256,14 @@ Result<RigPieces> BuildRigPieces(const Rig& rig, const PiecesOptions& options) {
   out.bind_frame_joints = frames.bind_frame_joints;
   const double min_radius = options.min_radius_fraction * rig.Size();
   for (int j = 0; j < rig.skeleton.num_joints(); ++j) {
-    if (assignment.vertices[j].empty()) continue;
-    out.pieces.push_back(
-        MakePiece(rig, j, assignment.vertices[j], assignment.triangles[j], frames, normals));
-    if (options.ellipsoids)
-      out.ellipsoids.push_back(FitEllipsoid(out.pieces.back().positions, j, min_radius));
+    if (!assignment.vertices[j].empty()) {
+      out.pieces.push_back(
+          MakePiece(rig, j, assignment.vertices[j], assignment.triangles[j], frames, normals));
+      if (options.ellipsoids)
+        out.ellipsoids.push_back(FitEllipsoid(out.pieces.back().positions, j, min_radius));
+    } else if (weighted[j] && options.ellipsoids) {
+      out.ellipsoids.push_back(FitEllipsoid(InfluenceRegion(rig, frames, j), j, min_radius));
+    }
   }
   KEYANIM_RETURN_IF_ERROR(out.Validate(rig.skeleton.num_joints()).WithContext(rig.source_path));
   return out;

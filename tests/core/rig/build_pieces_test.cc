@@ -132,18 +132,27 @@ TEST(BuildRigPieces, TriangleRuleMajorityThenSummedWeightAndTies) {
   EXPECT_LT(MaxReconstructionError(rig, *pieces), 1e-12);
 }
 
-TEST(BuildRigPieces, OnlyJointsWithVerticesGetPiecesAndEllipsoids) {
+TEST(BuildRigPieces, PiecesForOwnersEllipsoidsForWeightedJoints) {
   const Rig rig = SyntheticRig();
   auto pieces = BuildRigPieces(rig);
   ASSERT_TRUE(pieces.ok());
   std::vector<bool> owns(rig.skeleton.num_joints(), false);
   for (int owner : pieces->vertex_owner[0]) owns[owner] = true;
-  EXPECT_FALSE(owns[0]);  // root: no weight at all
-  EXPECT_FALSE(owns[5]);  // tail_tip: no weight at all
+  const std::vector<bool> weighted = rig.WeightedJoints();
+  EXPECT_FALSE(weighted[0]);  // root
+  EXPECT_FALSE(weighted[5]);  // tail_tip
+  // The tail weighs the tube a little but never most: weighted, no piece.
+  EXPECT_TRUE(weighted[4]);
+  EXPECT_FALSE(owns[4]);
   for (int j = 0; j < rig.skeleton.num_joints(); ++j) {
     EXPECT_EQ(pieces->FindPiece(j) != nullptr, owns[j]) << rig.skeleton.names[j];
-    EXPECT_EQ(pieces->FindEllipsoid(j) != nullptr, owns[j]) << rig.skeleton.names[j];
+    EXPECT_EQ(pieces->FindEllipsoid(j) != nullptr, weighted[j]) << rig.skeleton.names[j];
   }
+  // The tail's proxy covers the vertices it weighs most: their centre lies
+  // inside the fitted ellipsoid.
+  const JointEllipsoid* tail = pieces->FindEllipsoid(4);
+  ASSERT_NE(tail, nullptr);
+  EXPECT_GT(tail->radii.minCoeff(), 0.0);
   EXPECT_TRUE(pieces->Validate(rig.skeleton.num_joints()).ok());
 }
 

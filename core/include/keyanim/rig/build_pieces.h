@@ -22,8 +22,11 @@
 //  * Normals: the rig's normals (area-weighted face normals when the mesh has
 //    none), taken to the same frame with the inverse transpose, unit length.
 //
-// Ellipsoid fit (one per joint with a piece): principal component analysis of
-// the piece's vertices in the joint's rest frame. Axes = eigenvectors of the
+// Ellipsoid fit, one per weighted joint: principal component analysis of the
+// joint's piece vertices in its rest frame; a weighted joint that owns no
+// vertex (it never weighs most) has no piece, and its ellipsoid is fitted to
+// the vertices it weighs with at least half of its largest weight. Joints
+// weighing no vertex get neither. Axes = eigenvectors of the
 // vertex covariance (Eigen::SelfAdjointEigenSolver), ordered by decreasing
 // eigenvalue, third axis flipped if needed so det = +1. Centre and radii: the
 // piece's oriented bounding box along those axes -- centre = mid-range point,
