@@ -57,9 +57,11 @@ Result<PcaResult> ComputePca(const Eigen::MatrixXd& frames, const PcaOptions& op
   for (int k = 0; k < nv; ++k) {
     const Eigen::VectorXd u = solver.eigenvectors().col(n - 1 - k);
     Eigen::VectorXd e = centred.transpose() * u / std::sqrt(result.eigenvalues(k));
-    // A deterministic sign: the largest-magnitude pixel of each component is positive.
+    // A deterministic sign: the first pixel of (nearly, 0.1 %) largest magnitude is
+    // positive; the slack makes the rule immune to rounding between equal pixels.
+    const double top = e.cwiseAbs().maxCoeff();
     Eigen::Index arg = 0;
-    e.cwiseAbs().maxCoeff(&arg);
+    while (std::abs(e(arg)) < 0.999 * top) ++arg;
     if (e(arg) < 0) e = -e;
     result.components.col(k) = e.normalized();
   }

@@ -1,0 +1,224 @@
+#include "keyanim/model/analysis_model.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "keyanim/base/file_util.h"
+#include "keyanim/video/image.h"
+
+namespace keyanim {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+Status AnalysisOptions::Validate() const {
+  KEYANIM_RETURN_IF_ERROR(pca.Validate());
+  return fourier.Validate();
+}
+
+Status AnalysisModel::Validate() const {
+  const Eigen::Index p = static_cast<Eigen::Index>(width) * height;
+  auto bad = [](const std::string& what) { return InvalidArgument("analysis model: " + what); };
+  if (width < 1 || height < 1) return bad("image size must be positive");
+  if (!(fps >= 0.0)) return bad("fps must be >= 0");
+  if (num_frames < 2) return bad("needs at least 2 frames");
+  if (mean_image.size() != p)
+    return bad("mean image has " + std::to_string(mean_image.size()) + " pixels, expected " +
+               std::to_string(p));
+  if (components.rows() != p || components.cols() < 1) return bad("components must be p x nv");
+  const Eigen::Index nv = components.cols();
+  if (eigenvalues.size() < nv || energy_curve.size() != eigenvalues.size())
+    return bad("eigenvalues and energy curve must hold at least nv values");
+  if (trajectories.rows() != num_frames || trajectories.cols() != nv)
+    return bad("trajectories must be n x nv");
+  if (filtered_trajectories.size() &&
+      (filtered_trajectories.rows() != num_frames || filtered_trajectories.cols() != nv ||
+       filter_energy_kept.size() != nv))
+    return bad("filtered trajectories must be n x nv with nv energy fractions");
+  if (!frame_files.empty() && static_cast<int>(frame_files.size()) != num_frames)
+    return bad("frame_files must list n files");
+  if (!mean_image.allFinite() || !components.allFinite() || !trajectories.allFinite() ||
+      !filtered_trajectories.allFinite() || !eigenvalues.allFinite())
+    return bad("non-finite values");
+  return Status::Ok();
+}
+
+Result<AnalysisModel> AnalyzeFrames(const Eigen::MatrixXd& frames, int width, int height,
+                                    const AnalysisOptions& options) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  if (static_cast<Eigen::Index>(width) * height != frames.cols())
+    return InvalidArgument("analyze: frames have " + std::to_string(frames.cols()) +
+                           " pixels, not " + std::to_string(width) + " x " +
+                           std::to_string(height));
+  KEYANIM_ASSIGN_OR_RETURN(PcaResult pca, ComputePca(frames, options.pca));
+  AnalysisModel m;
+  m.width = width, m.height = height, m.num_frames = static_cast<int>(frames.rows());
+  m.options = options;
+  m.mean_image = pca.mean;
+  m.components = std::move(pca.components);
+  m.eigenvalues = pca.eigenvalues;
+  m.energy_curve = pca.energy_curve;
+  m.energy_kept = pca.energy_kept;
+  m.trajectories = std::move(pca.trajectories);
+  if (options.fourier_filter) {
+    KEYANIM_ASSIGN_OR_RETURN(FourierFilterResult f, FourierFilter(m.trajectories, options.fourier));
+    m.filtered_trajectories = std::move(f.filtered);
+    m.filter_energy_kept = f.energy_kept;
+    m.filter_total_energy_kept = f.total_energy_kept;
+  }
+  return m;
+}
+
+Result<AnalysisModel> AnalyzeSilhouetteFolder(const std::string& folder,
+                                              const AnalysisOptions& options) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return NotFound(folder + ": not a folder");
+  fs::path dir = fs::path(folder) / "silhouettes";
+  if (!fs::is_directory(dir, ec)) dir = folder;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (e.is_regular_file() && ext == ".png") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.size() < 2)
+    return NotFound(dir.string() + ": needs at least 2 silhouette PNGs, found " +
+                    std::to_string(files.size()));
+  Eigen::MatrixXd frames;
+  int w = 0, h = 0;
+  for (size_t i = 0; i < files.size(); ++i) {
+    KEYANIM_ASSIGN_OR_RETURN(Image im, ReadImage(files[i].string(), 1));
+    if (i == 0) {
+      w = im.width, h = im.height;
+      frames.resize(static_cast<Eigen::Index>(files.size()), static_cast<Eigen::Index>(w) * h);
+    } else if (im.width != w || im.height != h) {
+      return InvalidArgument(files[i].filename().string() + ": silhouette is " +
+                             std::to_string(im.width) + "x" + std::to_string(im.height) + ", " +
+                             files[0].filename().string() + " is " + std::to_string(w) + "x" +
+                             std::to_string(h));
+    }
+    for (Eigen::Index k = 0; k < frames.cols(); ++k) frames(i, k) = im.data[k] / 255.0;
+  }
+  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel m, AnalyzeFrames(frames, w, h, options));
+  m.source_folder = folder;
+  for (const auto& f : files) m.frame_files.push_back(f.filename().string());
+  return m;
+}
+
+std::string ModelArraysPath(const std::string& model_path) {
+  fs::path p(model_path);
+  if (p.extension() == ".json") return p.replace_extension(".bin").string();
+  return model_path + ".bin";
+}
+
+namespace {
+
+// The arrays of the .bin, in file order.
+std::vector<std::pair<std::string, Eigen::MatrixXd*>> Arrays(AnalysisModel& m,
+                                                             Eigen::MatrixXd* vecs) {
+  vecs[0] = m.mean_image, vecs[1] = m.eigenvalues, vecs[2] = m.energy_curve,
+  vecs[3] = m.filter_energy_kept;
+  return {{"mean_image", &vecs[0]},          {"components", &m.components},
+          {"eigenvalues", &vecs[1]},         {"energy_curve", &vecs[2]},
+          {"trajectories", &m.trajectories}, {"filtered_trajectories", &m.filtered_trajectories},
+          {"filter_energy_kept", &vecs[3]}};
+}
+
+}  // namespace
+
+Status SaveAnalysisModel(const std::string& path, const AnalysisModel& model) {
+  KEYANIM_RETURN_IF_ERROR(model.Validate().WithContext(BaseName(path)));
+  AnalysisModel copy = model;
+  Eigen::MatrixXd vecs[4];
+  std::string bin;
+  json arrays = json::array();
+  for (auto& [name, mat] : Arrays(copy, vecs)) {
+    static_assert(sizeof(double) == 8, "float64 arrays");
+    arrays.push_back(
+        {{"name", name}, {"rows", mat->rows()}, {"cols", mat->cols()}, {"offset", bin.size()}});
+    // x86-64 and AArch64 are little-endian, the file's byte order.
+    bin.append(reinterpret_cast<const char*>(mat->data()), mat->size() * sizeof(double));
+  }
+  const AnalysisOptions& o = model.options;
+  json j = {{"format", "keyanim-analysis-model"},
+            {"version", 1},
+            {"width", model.width},
+            {"height", model.height},
+            {"num_frames", model.num_frames},
+            {"fps", model.fps},
+            {"num_components", model.num_components()},
+            {"energy_kept", model.energy_kept},
+            {"filter_total_energy_kept", model.filter_total_energy_kept},
+            {"source_folder", model.source_folder},
+            {"frame_files", model.frame_files},
+            {"options",
+             {{"energy_fraction", o.pca.energy_fraction},
+              {"min_components", o.pca.min_components},
+              {"rank_tolerance", o.pca.rank_tolerance},
+              {"fourier_filter", o.fourier_filter},
+              {"fourier_num_peaks", o.fourier.num_peaks}}},
+            {"arrays_file", fs::path(ModelArraysPath(path)).filename().string()},
+            {"arrays_layout", "float64 little-endian, column-major"},
+            {"arrays", arrays}};
+  KEYANIM_RETURN_IF_ERROR(WriteFileAtomic(ModelArraysPath(path), bin));
+  return WriteFileAtomic(path, j.dump(1) + "\n");
+}
+
+Result<AnalysisModel> LoadAnalysisModel(const std::string& path) {
+  const std::string name = BaseName(path);
+  KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  AnalysisModel m;
+  Eigen::MatrixXd vecs[4];
+  try {
+    const json j = json::parse(text);
+    if (j.value("format", "") != "keyanim-analysis-model")
+      return DataLoss(name + ": not a keyanim analysis model (format field)");
+    if (j.value("version", 0) != 1)
+      return DataLoss(name + ": unsupported model version " +
+                      std::to_string(j.value("version", 0)));
+    m.width = j.at("width"), m.height = j.at("height"), m.num_frames = j.at("num_frames");
+    m.fps = j.value("fps", 0.0);
+    m.energy_kept = j.at("energy_kept");
+    m.filter_total_energy_kept = j.at("filter_total_energy_kept");
+    m.source_folder = j.value("source_folder", "");
+    m.frame_files = j.value("frame_files", std::vector<std::string>{});
+    const json& o = j.at("options");
+    m.options.pca.energy_fraction = o.at("energy_fraction");
+    m.options.pca.min_components = o.at("min_components");
+    m.options.pca.rank_tolerance = o.at("rank_tolerance");
+    m.options.fourier_filter = o.at("fourier_filter");
+    m.options.fourier.num_peaks = o.at("fourier_num_peaks");
+    const std::string bin_path =
+        (fs::path(path).parent_path() / j.at("arrays_file").get<std::string>()).string();
+    KEYANIM_ASSIGN_OR_RETURN(std::string bin, ReadFile(bin_path));
+    std::map<std::string, json> by_name;
+    for (const json& a : j.at("arrays")) by_name[a.at("name")] = a;
+    for (auto& [aname, mat] : Arrays(m, vecs)) {
+      if (!by_name.count(aname)) return DataLoss(name + ": array '" + aname + "' missing");
+      const json& a = by_name[aname];
+      const Eigen::Index rows = a.at("rows"), cols = a.at("cols");
+      const size_t offset = a.at("offset"), bytes = static_cast<size_t>(rows * cols) * 8;
+      if (rows < 0 || cols < 0 || offset + bytes > bin.size())
+        return DataLoss(BaseName(bin_path) + ": truncated (array '" + aname + "' needs bytes " +
+                        std::to_string(offset) + ".." + std::to_string(offset + bytes) +
+                        ", file has " + std::to_string(bin.size()) + ")");
+      mat->resize(rows, cols);
+      if (bytes) std::memcpy(mat->data(), bin.data() + offset, bytes);
+    }
+  } catch (const json::exception& e) {
+    return DataLoss(name + ": bad model JSON: " + e.what());
+  }
+  for (const auto& v : vecs)
+    if (v.cols() != 1 && v.size() != 0)
+      return DataLoss(name + ": a vector array has several columns");
+  m.mean_image = vecs[0], m.eigenvalues = vecs[1], m.energy_curve = vecs[2];
+  m.filter_energy_kept = vecs[3];
+  KEYANIM_RETURN_IF_ERROR(m.Validate().WithContext(name));
+  return m;
+}
+
+}  // namespace keyanim

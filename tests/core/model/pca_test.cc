@@ -1,0 +1,100 @@
+#include "keyanim/model/pca.h"
+
+#include <gtest/gtest.h>
+
+#include "keyanim/model/fourier.h"
+
+namespace keyanim {
+namespace {
+
+// Frames = mean + a_i u1 + b_i u2 with orthonormal u1, u2 and zero-mean,
+// orthogonal coefficient vectors: XᵀX has eigenvalues Σa² = 36 and Σb² = 4.
+struct Known {
+  Eigen::MatrixXd frames;
+  Eigen::VectorXd u1, u2, a, b, mean;
+};
+Known MakeKnown() {
+  Known k;
+  k.u1 = (Eigen::VectorXd(8) << 1, 1, 1, 1, 0, 0, 0, 0).finished() / 2.0;
+  k.u2 = (Eigen::VectorXd(8) << 0, 0, 0, 0, 1, -1, 1, -1).finished() / 2.0;
+  k.a = (Eigen::VectorXd(4) << 3, 3, -3, -3).finished();
+  k.b = (Eigen::VectorXd(4) << 1, -1, 1, -1).finished();
+  k.mean = Eigen::VectorXd::LinSpaced(8, 0.1, 0.8);
+  k.frames.resize(4, 8);
+  for (int i = 0; i < 4; ++i)
+    k.frames.row(i) = (k.mean + k.a(i) * k.u1 + k.b(i) * k.u2).transpose();
+  return k;
+}
+
+TEST(Pca, RecoversKnownComponentsAndVariances) {
+  const Known k = MakeKnown();
+  auto r = ComputePca(k.frames, {});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(r->eigenvalues.size(), 2);  // rank 2
+  EXPECT_NEAR(r->eigenvalues(0), 36.0, 1e-9);
+  EXPECT_NEAR(r->eigenvalues(1), 4.0, 1e-9);
+  EXPECT_NEAR(r->energy_curve(0), 0.9, 1e-12);
+  EXPECT_NEAR(r->energy_curve(1), 1.0, 1e-12);
+  ASSERT_EQ(r->num_components(), 2);  // 0.95 needs both
+  EXPECT_NEAR(r->energy_kept, 1.0, 1e-12);
+  EXPECT_TRUE(r->mean.isApprox(k.mean, 1e-12));
+  // Signs: the largest-magnitude pixel is positive (u1 is all +, u2's first non-zero is +).
+  EXPECT_TRUE(r->components.col(0).isApprox(k.u1, 1e-9));
+  EXPECT_TRUE(r->components.col(1).isApprox(k.u2, 1e-9));
+  EXPECT_TRUE(r->trajectories.col(0).isApprox(k.a, 1e-9));
+  EXPECT_TRUE(r->trajectories.col(1).isApprox(k.b, 1e-9));
+}
+
+TEST(Pca, EnergyFractionChoosesComponentCount) {
+  const Known k = MakeKnown();
+  PcaOptions o;
+  o.energy_fraction = 0.85;
+  auto r = ComputePca(k.frames, o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->num_components(), 1);
+  EXPECT_NEAR(r->energy_kept, 0.9, 1e-12);
+  o.min_components = 2;
+  EXPECT_EQ(ComputePca(k.frames, o)->num_components(), 2);
+  o.energy_fraction = 0.0;
+  EXPECT_EQ(ComputePca(k.frames, o).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(Pca, BadInput) {
+  EXPECT_EQ(ComputePca(Eigen::MatrixXd::Ones(1, 5)).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(ComputePca(Eigen::MatrixXd::Ones(3, 5)).status().code(),
+            StatusCode::kFailedPrecondition);
+  Eigen::MatrixXd nan = Eigen::MatrixXd::Random(3, 5);
+  nan(1, 1) = std::nan("");
+  EXPECT_EQ(ComputePca(nan).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(Fourier, KeepsTheTwoStrongestSinusoids) {
+  const int n = 64;
+  Eigen::MatrixXd x(n, 1), expected(n, 1);
+  for (int t = 0; t < n; ++t) {
+    const double w = 2 * M_PI * t / n;
+    expected(t, 0) = 1.0 + 5 * std::sin(3 * w) + 2 * std::cos(7 * w);
+    x(t, 0) = expected(t, 0) + 0.5 * std::sin(11 * w);
+  }
+  auto r = FourierFilter(x, {});
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r->filtered.isApprox(expected, 1e-12));
+  EXPECT_EQ(r->peak_bins[0], (std::vector<int>{3, 7}));
+  // AC energies: 25/2 + 4/2 kept of 25/2 + 4/2 + 0.25/2.
+  EXPECT_NEAR(r->energy_kept(0), 14.5 / 14.625, 1e-12);
+  EXPECT_NEAR(r->total_energy_kept, 14.5 / 14.625, 1e-12);
+  // One peak, odd length (not a power of two).
+  Eigen::MatrixXd y(45, 1);
+  for (int t = 0; t < 45; ++t)
+    y(t, 0) = 3 * std::cos(2 * M_PI * 4 * t / 45) + std::sin(2 * M_PI * t / 45);
+  FourierOptions one;
+  one.num_peaks = 1;
+  auto r1 = FourierFilter(y, one);
+  ASSERT_TRUE(r1.ok());
+  for (int t = 0; t < 45; ++t)
+    EXPECT_NEAR(r1->filtered(t, 0), 3 * std::cos(2 * M_PI * 4 * t / 45), 1e-9);
+  EXPECT_NEAR(r1->energy_kept(0), 9.0 / 10.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace keyanim
