@@ -12,15 +12,17 @@
 //            not a joint and is folded into the root joints.
 //   COLLADA  Assimp already rotates Z_UP files to Y up and applies <unit meter>.
 // Joints: the bones of the skins, plus every other node below the skeleton's
-// container node (the lowest common ancestor of the bones, or its parent when
-// that ancestor is itself a bone) whose subtree holds no unskinned mesh: this
-// keeps unweighted joints (placeholders, IK roots) that some exporters (Blender's
-// COLLADA) do not list as bones. The container and its ancestors ("Armature",
-// the scene root) are folded into the root joints' transforms. Order: bones in
-// skin order (for a glb that is the node order of the skin), then the other
-// joints in depth-first order. Names: the file's node names; for COLLADA we ask
-// Assimp for the <node name> attribute (Blender keeps the bone name there,
-// e.g. "Fox_Tail4.001", while its ids are "Armature_Fox_Tail4_001").
+// container node whose subtree holds no mesh (or holds a bone): this keeps
+// unweighted joints (placeholders, IK roots) that some exporters (Blender's
+// COLLADA) do not list as bones. The container is the top-level node (child of
+// the scene root: Blender's armature object, the glbs' "Armature") above the
+// bones' lowest common ancestor, or the scene root when that top-level node is
+// itself a bone. (So a file whose top-level node is an unweighted joint that no
+// skin lists would lose it; glTF skins list every joint.) The container and its ancestors
+// ("Armature", the scene root) are folded into the root joints' transforms. Order: bones in skin
+// order (for a glb that is the node order of the skin), then the other joints in depth-first order.
+// Names: the file's node names; for COLLADA we ask Assimp for the <node name> attribute (Blender
+// keeps the bone name there, e.g. "Fox_Tail4.001", while its ids are "Armature_Fox_Tail4_001").
 // Rest pose = bind pose: from the skin's inverse bind matrices where a joint has
 // one (FBX node transforms hold the pose at the exporter's current frame, not
 // the rest), else from the node transform relative to its parent.
@@ -167,21 +169,31 @@ bool SubtreeHas(const aiNode* node, const std::set<const aiNode*>& set) {
   return false;
 }
 
+// The node the skeleton hangs under (see the top of the file): the top-level
+// node (child of the scene root) above the bones' lowest common ancestor, or
+// the scene root when that top-level node is itself a bone or the ancestor is
+// the scene root.
+const aiNode* SkeletonContainer(const std::set<const aiNode*>& anchors, const aiNode* lca) {
+  if (lca->mParent == nullptr) return lca;
+  const aiNode* top = lca;
+  while (top->mParent->mParent != nullptr) top = top->mParent;
+  return anchors.count(top) ? top->mParent : top;
+}
+
 // Joint nodes in output order (see the top of the file).
 std::vector<const aiNode*> CollectJoints(const Anchors& anchors,
                                          const std::vector<const aiNode*>& dfs,
                                          const aiNode** container) {
   const std::set<const aiNode*> anchor_set(anchors.nodes.begin(), anchors.nodes.end());
   const aiNode* lca = LowestCommonAncestor(anchors.nodes);
-  *container = anchor_set.count(lca) ? lca->mParent : lca;
+  *container = SkeletonContainer(anchor_set, lca);
   std::vector<const aiNode*> joints;
   std::set<const aiNode*> chosen;
   for (const aiNode* n : anchors.nodes)
     if (chosen.insert(n).second) joints.push_back(n);
   for (const aiNode* n : dfs) {
     if (n == *container || chosen.count(n)) continue;
-    if (*container != nullptr ? !IsAncestorOrSelf(*container, n) : !IsAncestorOrSelf(lca, n))
-      continue;
+    if (!IsAncestorOrSelf(*container, n)) continue;
     if (SubtreeHas(n, anchor_set) || !SubtreeHasMesh(n)) {
       joints.push_back(n);
       chosen.insert(n);
