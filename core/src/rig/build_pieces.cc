@@ -216,20 +216,27 @@ JointEllipsoid FitEllipsoid(const Eigen::MatrixX3d& points, int joint, double mi
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
   Eigen::Matrix3d axes;
   for (int k = 0; k < 3; ++k) axes.col(k) = solver.eigenvectors().col(2 - k);  // descending
-  // Eigenvector signs are arbitrary: make each of the first two point along
-  // its largest component so fits are reproducible, then close a right-handed frame.
-  for (int k = 0; k < 2; ++k) {
-    Eigen::Index i;
-    axes.col(k).cwiseAbs().maxCoeff(&i);
-    if (axes(i, k) < 0) axes.col(k) = -axes.col(k);
-  }
-  axes.col(2) = axes.col(0).cross(axes.col(1)).normalized();
   const Eigen::MatrixX3d projected = centered * axes;
   const Eigen::RowVector3d lo = projected.colwise().minCoeff();
   const Eigen::RowVector3d hi = projected.colwise().maxCoeff();
-  e.axes = axes;
   e.center = mean.transpose() + axes * (0.5 * (lo + hi)).transpose();
-  e.radii = (0.5 * (hi - lo)).transpose().cwiseMax(min_radius);
+  // The extents need not follow the variances: order the axes by radius
+  // (JointEllipsoid's contract). Eigenvector signs are arbitrary: make the
+  // first two axes point along their largest component so fits are
+  // reproducible, then close a right-handed frame.
+  const Eigen::Vector3d half = (0.5 * (hi - lo)).transpose();
+  std::array<int, 3> order = {0, 1, 2};
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return half[a] > half[b]; });
+  for (int k = 0; k < 3; ++k) {
+    e.axes.col(k) = axes.col(order[k]);
+    e.radii[k] = std::max(half[order[k]], min_radius);
+  }
+  for (int k = 0; k < 2; ++k) {
+    Eigen::Index i;
+    e.axes.col(k).cwiseAbs().maxCoeff(&i);
+    if (e.axes(i, k) < 0) e.axes.col(k) = -e.axes.col(k);
+  }
+  e.axes.col(2) = e.axes.col(0).cross(e.axes.col(1)).normalized();
   return e;
 }
 

@@ -282,5 +282,25 @@ TEST(FitEllipsoid, IsOrderIndependentAndClampsFlatClouds) {
   EXPECT_LT((f.center - Eigen::Vector3d(1.0, 0.5, 0.0)).norm(), 1e-12);
 }
 
+// Variance and extent disagree: x has the larger spread, y the larger reach
+// (two outliers). Radii come out by extent, the axes with them.
+TEST(FitEllipsoid, OrdersAxesByRadiusNotVariance) {
+  std::vector<Eigen::RowVector3d> pts;
+  for (int i = 0; i <= 20; ++i) pts.push_back({-1.0 + 0.1 * i, 0.0, 0.0});
+  pts.push_back({0.0, 1.5, 0.0});
+  pts.push_back({0.0, -1.5, 0.0});
+  pts.push_back({0.0, 0.0, 0.2});
+  pts.push_back({0.0, 0.0, -0.2});
+  Eigen::MatrixX3d cloud(static_cast<int>(pts.size()), 3);
+  for (int i = 0; i < cloud.rows(); ++i) cloud.row(i) = pts[i];
+  const JointEllipsoid e = FitEllipsoid(cloud, 0);
+  EXPECT_NEAR(e.radii[0], 1.5, 1e-12);
+  EXPECT_NEAR(e.radii[1], 1.0, 1e-12);
+  EXPECT_NEAR(e.radii[2], 0.2, 1e-12);
+  EXPECT_LT((e.axes.col(0) - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+  EXPECT_LT((e.axes.col(1) - Eigen::Vector3d::UnitX()).norm(), 1e-12);
+  EXPECT_NEAR(e.axes.determinant(), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace keyanim

@@ -27,10 +27,11 @@
 // vertex (it never weighs most) has no piece, and its ellipsoid is fitted to
 // the vertices it weighs with at least half of its largest weight. Joints
 // weighing no vertex get neither. Axes = eigenvectors of the
-// vertex covariance (Eigen::SelfAdjointEigenSolver), ordered by decreasing
-// eigenvalue, third axis flipped if needed so det = +1. Centre and radii: the
+// vertex covariance (Eigen::SelfAdjointEigenSolver). Centre and radii: the
 // piece's oriented bounding box along those axes -- centre = mid-range point,
-// radius_k = half the extent along axis k -- so a point cloud sampled on an
+// radius_k = half the extent along axis k; axes then ordered by decreasing
+// radius, signs fixed (first two axes point along their largest component,
+// third = first x second, det = +1) -- so a point cloud sampled on an
 // ellipsoid surface including its six extreme points gives back the exact
 // ellipsoid. Radii are clamped below at min_radius_fraction * Rig::Size() so
 // flat or single-vertex pieces still give a solid proxy.
