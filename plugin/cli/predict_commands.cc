@@ -54,6 +54,8 @@ void RegisterPredict(CLI::App& app, Dispatcher& d) {
   c->add_option("--blend", o->blend, "Rotation blending: euler, quaternion or logmap")
       ->check(CLI::IsMember({"euler", "quaternion", "logmap"}))
       ->capture_default_str();
+  c->add_flag("--fourier", o->fourier,
+              "Key model on the Fourier-filtered trajectories (default: raw)");
   c->add_option("--bvh-order", o->bvh_order, "BVH rotation channel order: zxy or zyx")
       ->check(CLI::IsMember({"zxy", "zyx"}))
       ->capture_default_str();
@@ -117,6 +119,8 @@ void RegisterRun(CLI::App& app, Dispatcher& d) {
   c->add_option("--blend", o->blend, "Rotation blending: euler, quaternion or logmap")
       ->check(CLI::IsMember({"euler", "quaternion", "logmap"}))
       ->capture_default_str();
+  c->add_flag("--fourier", o->fourier,
+              "Key model on the Fourier-filtered trajectories (default: raw)");
   c->add_option("--method", o->silhouette_method, "Segmentation: auto, color, background, pan")
       ->check(CLI::IsMember({"auto", "color", "background", "pan"}))
       ->capture_default_str();
@@ -128,12 +132,31 @@ void RegisterRun(CLI::App& app, Dispatcher& d) {
   });
 }
 
+void RegisterStudy(CLI::App& app, Dispatcher& d) {
+  auto o = std::make_shared<StudyOptions>();
+  CLI::App* c = app.add_subcommand(
+      "study", "The study's protocol on a test clip with ground truth (Markdown)");
+  c->add_option("clip", o->clip_dir, "Clip folder (clip.json, clip.mp4, masks/)")->required();
+  c->add_option("--sources", o->sources, "exact and/or own")->delimiter(',')->capture_default_str();
+  c->add_option("--frames", o->frames, "First N frames only (0 = all)")->capture_default_str();
+  c->add_option("--max-keys", o->max_keys, "Largest key count")->capture_default_str();
+  c->add_flag("--stats", o->stats, "Fig. 4.7 and tables 4.1-4.2 (exhaustive)");
+  c->callback([o, &d] {
+    d.action = [o]() -> Status {
+      KEYANIM_ASSIGN_OR_RETURN(std::string md, RunStudy(*o));
+      std::fputs(md.c_str(), stdout);
+      return Status::Ok();
+    };
+  });
+}
+
 }  // namespace
 
 void RegisterPredictCommands(CLI::App& app, Dispatcher& dispatcher) {
   RegisterPredict(app, dispatcher);
   RegisterEvaluate(app, dispatcher);
   RegisterRun(app, dispatcher);
+  RegisterStudy(app, dispatcher);
 }
 
 }  // namespace keyanim::cli

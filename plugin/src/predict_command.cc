@@ -175,7 +175,7 @@ Status WritePredictionFiles(const std::string& out, const Rig& rig, const Predic
 
 Result<PredictSummary> RunPredict(const PredictCommandOptions& o) {
   if (o.out.empty()) return InvalidArgument("--out is required");
-  KEYANIM_ASSIGN_OR_RETURN(ModelInput model, LoadModelInput(o.model));
+  KEYANIM_ASSIGN_OR_RETURN(ModelInput model, LoadModelInput(o.model, o.fourier));
   KEYANIM_RETURN_IF_ERROR(ValidateKeys(o.keys, static_cast<int>(model.projections.rows()))
                               .WithContext(BaseName(o.model)));
   KEYANIM_ASSIGN_OR_RETURN(Rig rig, ImportRig(o.rig));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "keyanim/anim/key_poses.h"
+#include "keyanim/model/analysis_model.h"
 #include "keyanim/plugin/predict_command.h"
 #include "keyanim/rig/rig.h"
 #include "keyanim/video/silhouettes.h"
@@ -13,17 +14,20 @@
 namespace keyanim {
 
 // What the key model needs from an analysis model: the per-frame
-// projections P (n x nv, Fourier-filtered when the model was) and the fps.
+// projections P (n x nv) and the fps. `fourier`: the Fourier-filtered
+// trajectories (when the model has them) instead of the raw ones.
 struct ModelInput {
   Eigen::MatrixXd projections;
   double fps = 30.0;
 };
+// Analysis options for the key model: every non-degenerate component kept.
+AnalysisOptions KeyModelAnalysisOptions();
 // `model_path`: a model file (keyanim analyze) or a silhouettes folder
-// (keyanim silhouettes --out DIR), analysed with analyze's defaults.
-Result<ModelInput> LoadModelInput(const std::string& model_path);
-// Silhouettes analysed like `keyanim analyze`: PCA to 95 % energy, then
-// (fourier) a Fourier filter keeping the two strongest peaks per trajectory.
-Result<ModelInput> ModelInputFromSilhouettes(const Silhouettes& silhouettes, bool fourier);
+// (keyanim silhouettes --out DIR), analysed with KeyModelAnalysisOptions().
+Result<ModelInput> LoadModelInput(const std::string& model_path, bool fourier);
+// The same from silhouettes in memory; the whole model in *model_out if set.
+Result<ModelInput> ModelInputFromSilhouettes(const Silhouettes& silhouettes, bool fourier,
+                                             AnalysisModel* model_out);
 
 struct PredictionOutputs {
   Prediction prediction;

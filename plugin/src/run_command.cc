@@ -58,7 +58,11 @@ Result<ModelInput> Analyse(const RunCommandOptions& o, int* frames) {
   progress.Finish();
   KEYANIM_RETURN_IF_ERROR(WriteSilhouettes(s, o.out_dir));
   *frames = s.size();
-  return ModelInputFromSilhouettes(s, o.fourier);
+  AnalysisModel model;
+  KEYANIM_ASSIGN_OR_RETURN(ModelInput in, ModelInputFromSilhouettes(s, o.fourier, &model));
+  model.source_folder = o.out_dir;
+  KEYANIM_RETURN_IF_ERROR(SaveAnalysisModel((fs::path(o.out_dir) / "model.json").string(), model));
+  return in;
 }
 
 }  // namespace

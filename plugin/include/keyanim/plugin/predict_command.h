@@ -41,6 +41,7 @@ struct PredictCommandOptions {
   std::string variant = kDefaultVariant;  // linear | affine
   std::string blend = kDefaultBlend;      // euler | quaternion | logmap
   std::string bvh_order = "zxy";          // zxy | zyx
+  bool fourier = false;                   // key model on the Fourier-filtered trajectories
   bool quiet = false;
 };
 
@@ -84,5 +85,18 @@ struct RunCommandOptions {
 };
 
 Status RunRun(const RunCommandOptions& options);
+
+// The study's protocol on one test clip (a folder with clip.json, clip.mp4,
+// masks/; its rig and gt.csv found at CLIP/../../rigs/<animal>/).
+struct StudyOptions {
+  std::string clip_dir;
+  std::vector<std::string> sources = {"exact",
+                                      "own"};  // silhouettes: exact masks, own segmentation
+  int frames = 0;                              // first N frames only (0 = all)
+  int max_keys = 6;                            // error against key count up to this many keys
+  bool stats = false;                          // fig. 4.7 and tables 4.1-4.2 (exhaustive)
+};
+// Markdown sections for docs/results.md.
+Result<std::string> RunStudy(const StudyOptions& options);
 
 }  // namespace keyanim
