@@ -47,8 +47,9 @@ struct AnalysisModel {
   double filter_total_energy_kept = 0.0;  // r over all components (0 when not filtered)
 
   int num_components() const { return static_cast<int>(components.cols()); }
-  // The key model's P: the filtered trajectories when present (and preferred), else the raw ones.
-  const Eigen::MatrixXd& KeyProjections(bool prefer_filtered = true) const {
+  // The key model's P: the raw trajectories by default (they measure better on the
+  // horse_breed_gallop_plate protocol, docs/formats.md); the filtered ones when asked and present.
+  const Eigen::MatrixXd& KeyProjections(bool prefer_filtered = false) const {
     return prefer_filtered && filtered_trajectories.size() ? filtered_trajectories : trajectories;
   }
   // Consistent shapes, finite values; InvalidArgument naming the field.

@@ -1,0 +1,174 @@
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "keyanim/base/file_util.h"
+#include "keyanim/keys/cluster.h"
+#include "keyanim/keys/condition.h"
+#include "keyanim/keys/optimal.h"
+#include "keyanim/keys/spline.h"
+#include "keyanim/model/analysis_model.h"
+#include "keyanim/model/key_model.h"
+#include "keyanim/model/pose_matrix.h"
+#include "keyanim/plugin/model_commands.h"
+
+namespace keyanim {
+
+namespace {
+
+using nlohmann::json;
+
+struct Chosen {
+  std::vector<int> keys;
+  double condition = 0.0;
+};
+
+Result<Chosen> Choose(const KeysCommandOptions& o, const Eigen::MatrixXd& p,
+                      const Eigen::MatrixXd& ref, const KeyModelOptions& km) {
+  Chosen c;
+  if (o.criterion == "condition") {
+    ConditionSearchOptions co;
+    co.model = km;
+    KEYANIM_ASSIGN_OR_RETURN(ConditionSearchResult r, SelectKeysByCondition(p, o.count, co));
+    c.keys = r.keys;
+  } else if (o.criterion == "spline") {
+    KEYANIM_ASSIGN_OR_RETURN(SplineKeyResult r, SelectKeysBySpline(p, o.count));
+    c.keys = r.keys;
+  } else if (o.criterion == "cluster") {
+    KEYANIM_ASSIGN_OR_RETURN(ClusterKeyResult r, SelectKeysByCluster(p, o.count));
+    c.keys = r.keys;
+  } else if (o.criterion == "optimal") {
+    if (ref.size() == 0)
+      return InvalidArgument("keys: --criterion optimal needs --reference POSES");
+    ExhaustiveSearchOptions eo;
+    eo.model = km;
+    eo.num_ranked = 1;
+    KEYANIM_ASSIGN_OR_RETURN(ExhaustiveSearchResult r, SearchAllCombinations(p, ref, o.count, eo));
+    c.keys = r.best_by_error[0].keys;
+  } else {
+    return InvalidArgument("keys: unknown criterion '" + o.criterion +
+                           "' (expected condition, spline, cluster or optimal)");
+  }
+  KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd q, KeyDesignMatrix(p, o.count, km));
+  c.condition = ConditionNumber(SelectRows(q, c.keys));
+  return c;
+}
+
+json ScoresJson(const std::vector<CombinationScore>& v) {
+  json a = json::array();
+  for (const auto& s : v)
+    a.push_back({{"keys", s.keys}, {"condition", s.condition}, {"error", s.error}});
+  return a;
+}
+
+void PrintRanked(const char* title, const std::vector<CombinationScore>& v) {
+  std::printf("\n%s\n%-24s %16s %16s\n", title, "keys (0-based)", "condition", "error");
+  for (const auto& s : v)
+    std::printf("%-24s %16.6f %16.6f\n", FormatKeys(s.keys).c_str(), s.condition, s.error);
+}
+
+// Fig. 4.7 for key counts 1..max_count, then tables 4.1-4.4 for --count.
+Result<json> Stats(const KeysCommandOptions& o, const Eigen::MatrixXd& p,
+                   const Eigen::MatrixXd& ref, const KeyModelOptions& km) {
+  ExhaustiveSearchOptions eo;
+  eo.model = km;
+  json rows = json::array();
+  if (!o.json)
+    std::printf("\n%-8s %14s %14s %14s %14s %12s %9s\n", "nb keys", "min", "max", "std dev", "mean",
+                "combinations", "singular");
+  const int top = std::min<int>(o.max_count, static_cast<int>(p.rows()));
+  for (int k = 1; k <= top; ++k) {
+    auto r = SearchAllCombinations(p, ref, k, eo);
+    if (!r.ok()) {
+      if (!o.json) std::printf("%-8d skipped: %s\n", k, r.status().message().c_str());
+      rows.push_back({{"num_keys", k}, {"skipped", r.status().message()}});
+      continue;
+    }
+    const KeyCountStats& s = r->stats;
+    if (!o.json)
+      std::printf("%-8d %14.6f %14.6f %14.6f %14.6f %12lld %9lld\n", k, s.min, s.max, s.stddev,
+                  s.mean, static_cast<long long>(s.combinations),
+                  static_cast<long long>(s.singular));
+    rows.push_back({{"num_keys", k},
+                    {"min", s.min},
+                    {"max", s.max},
+                    {"stddev", s.stddev},
+                    {"mean", s.mean},
+                    {"combinations", s.combinations},
+                    {"singular", s.singular}});
+  }
+  KEYANIM_ASSIGN_OR_RETURN(ExhaustiveSearchResult r, SearchAllCombinations(p, ref, o.count, eo));
+  if (!o.json) {
+    PrintRanked("least error (table 4.1)", r.best_by_error);
+    PrintRanked("best conditioned (table 4.2)", r.best_by_condition);
+    PrintRanked("largest error (table 4.3)", r.worst_by_error);
+    PrintRanked("worst conditioned (table 4.4)", r.worst_by_condition);
+  }
+  return json{{"per_key_count", rows},
+              {"best_by_error", ScoresJson(r.best_by_error)},
+              {"best_by_condition", ScoresJson(r.best_by_condition)},
+              {"worst_by_error", ScoresJson(r.worst_by_error)},
+              {"worst_by_condition", ScoresJson(r.worst_by_condition)}};
+}
+
+}  // namespace
+
+Status RunKeysCommand(const KeysCommandOptions& o) {
+  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, LoadAnalysisModel(o.model));
+  KEYANIM_ASSIGN_OR_RETURN(KeyModelVariant variant, ParseKeyModelVariant(o.variant));
+  if (o.trajectories != "raw" && o.trajectories != "filtered")
+    return InvalidArgument("keys: --trajectories must be raw or filtered, got '" + o.trajectories +
+                           "'");
+  if (o.trajectories == "filtered" && model.filtered_trajectories.size() == 0)
+    return FailedPrecondition(
+        o.model + ": the model has no filtered trajectories (analyzed with --no-filter)");
+  if (o.count < 1 || o.count > model.num_frames)
+    return InvalidArgument("keys: --count " + std::to_string(o.count) + " for a model of " +
+                           std::to_string(model.num_frames) + " frames");
+  if (o.stats && o.reference.empty())
+    return InvalidArgument("keys: --stats needs --reference POSES");
+  const Eigen::MatrixXd& p = model.KeyProjections(o.trajectories == "filtered");
+  Eigen::MatrixXd ref;
+  if (!o.reference.empty()) {
+    KEYANIM_ASSIGN_OR_RETURN(ref, LoadPoseMatrixCsv(o.reference));
+    if (ref.rows() != model.num_frames)
+      return InvalidArgument(o.reference + ": " + std::to_string(ref.rows()) +
+                             " pose rows, the model has " + std::to_string(model.num_frames) +
+                             " frames");
+  }
+  KeyModelOptions km;
+  km.variant = variant;
+  Result<Chosen> chosen = Choose(o, p, ref, km);
+  if (!chosen.ok()) return chosen.status().WithContext(BaseName(o.model));
+  const Chosen& c = *chosen;
+  json out = {{"keys", c.keys},
+              {"indexing", "0-based frames"},
+              {"criterion", o.criterion},
+              {"variant", o.variant},
+              {"trajectories", o.trajectories},
+              {"condition", c.condition},
+              {"num_frames", model.num_frames}};
+  if (ref.size()) {
+    KEYANIM_ASSIGN_OR_RETURN(KeyPrediction pred,
+                             PredictPoses(p, c.keys, SelectRows(ref, c.keys), km));
+    const double err = PoseError(pred.poses, ref).value();
+    out["error"] = err;
+    out["mean_abs_error"] = err / static_cast<double>(ref.size());
+  }
+  if (!o.json) {
+    std::printf("keys (0-based frames): ");
+    for (size_t i = 0; i < c.keys.size(); ++i) std::printf("%s%d", i ? " " : "", c.keys[i]);
+    std::printf("\ncriterion %s, %s model, %s trajectories: condition number %.6f\n",
+                o.criterion.c_str(), o.variant.c_str(), o.trajectories.c_str(), c.condition);
+    if (ref.size())
+      std::printf("error vs reference: %.6f (sum |Y - Yref|), mean abs %.6f\n",
+                  out["error"].get<double>(), out["mean_abs_error"].get<double>());
+  }
+  if (o.stats) {
+    KEYANIM_ASSIGN_OR_RETURN(json stats, Stats(o, p, ref, km));
+    out["stats"] = stats;
+  }
+  if (o.json) std::printf("%s\n", out.dump(1).c_str());
+  return Status::Ok();
+}
+
+}  // namespace keyanim
