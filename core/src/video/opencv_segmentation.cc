@@ -45,6 +45,33 @@ double WeightedMedian(std::vector<std::pair<double, double>> v) {
   return v.empty() ? 0 : v.back().first;
 }
 
+// Per-tile phase correlation of the derivative images; see EstimateTranslation.
+Result<Translation> TiledShift(const cv::Mat dx[2], const cv::Mat dy[2]) {
+  const int w = dx[0].cols, h = dx[0].rows;
+  const int nx = w >= 4 * 48 ? 4 : w >= 2 * 48 ? 2 : 1;
+  const int ny = h >= 3 * 48 ? 3 : h >= 2 * 48 ? 2 : 1;
+  const cv::Size tile(w / nx, h / ny);
+  cv::Mat window;
+  // The Hann window removes the tile edges, which would pull peaks to zero.
+  cv::createHanningWindow(window, tile, CV_32F);
+  std::vector<std::pair<double, double>> xs, ys;
+  double response = 0;
+  try {
+    for (int ty = 0; ty < ny; ++ty)
+      for (int tx = 0; tx < nx; ++tx) {
+        const cv::Rect r(tx * tile.width, ty * tile.height, tile.width, tile.height);
+        double rx = 0, ry = 0;
+        const cv::Point2d sx = cv::phaseCorrelate(dx[0](r), dx[1](r), window, &rx);
+        const cv::Point2d sy = cv::phaseCorrelate(dy[0](r), dy[1](r), window, &ry);
+        xs.push_back({sx.x, rx * rx}), ys.push_back({sy.y, ry * ry});
+        response += (rx + ry) / (2.0 * nx * ny);
+      }
+  } catch (const cv::Exception& e) {
+    return Internal(std::string("phase correlation failed: ") + e.what());
+  }
+  return Translation{WeightedMedian(xs), WeightedMedian(ys), response};
+}
+
 }  // namespace
 
 Result<Translation> EstimateTranslation(const Image& from, const Image& to) {
@@ -65,28 +92,19 @@ Result<Translation> EstimateTranslation(const Image& from, const Image& to) {
     cv::Sobel(g[i], dx[i], CV_32F, 1, 0);
     cv::Sobel(g[i], dy[i], CV_32F, 0, 1);
   }
-  const int nx = from.width >= 4 * 48 ? 4 : from.width >= 2 * 48 ? 2 : 1;
-  const int ny = from.height >= 3 * 48 ? 3 : from.height >= 2 * 48 ? 2 : 1;
-  const cv::Size tile(from.width / nx, from.height / ny);
-  cv::Mat window;
-  // The Hann window removes the tile edges, which would pull peaks to zero.
-  cv::createHanningWindow(window, tile, CV_32F);
-  std::vector<std::pair<double, double>> xs, ys;
-  double response = 0;
-  try {
-    for (int ty = 0; ty < ny; ++ty)
-      for (int tx = 0; tx < nx; ++tx) {
-        const cv::Rect r(tx * tile.width, ty * tile.height, tile.width, tile.height);
-        double rx = 0, ry = 0;
-        const cv::Point2d sx = cv::phaseCorrelate(dx[0](r), dx[1](r), window, &rx);
-        const cv::Point2d sy = cv::phaseCorrelate(dy[0](r), dy[1](r), window, &ry);
-        xs.push_back({sx.x, rx * rx}), ys.push_back({sy.y, ry * ry});
-        response += (rx + ry) / (2.0 * nx * ny);
-      }
-  } catch (const cv::Exception& e) {
-    return Internal(std::string("phase correlation failed: ") + e.what());
-  }
-  return Translation{WeightedMedian(xs), WeightedMedian(ys), response};
+  // Two rounds: phaseCorrelate's sub-pixel centroid is biased towards whole
+  // pixels (3.5 px reads as ~3.3), so the second round measures the small
+  // residual after undoing the first estimate, where the bias is negligible.
+  KEYANIM_ASSIGN_OR_RETURN(Translation t, TiledShift(dx, dy));
+  const cv::Matx23d undo(1, 0, t.dx, 0, 1, t.dy);
+  cv::Mat back[2] = {dx[0], dy[0]}, moved[2] = {cv::Mat(), cv::Mat()};
+  cv::warpAffine(dx[1], moved[0], undo, dx[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  cv::warpAffine(dy[1], moved[1], undo, dy[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  const cv::Mat rdx[2] = {back[0], moved[0]}, rdy[2] = {back[1], moved[1]};
+  KEYANIM_ASSIGN_OR_RETURN(Translation r, TiledShift(rdx, rdy));
+  return Translation{t.dx + r.dx, t.dy + r.dy, t.response};
 }
 
 MaskMoments ComputeMaskMoments(const Image& mask) {
@@ -163,30 +181,41 @@ Result<Image> SubtractBackground(const Image& frame, const Image& background, in
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
   cv::erode(View(background), lo, kernel);
   cv::dilate(View(background), hi, kernel);
-  Image mask = Image::Zeros(frame.width, frame.height, 1);
   const size_t n = static_cast<size_t>(frame.width) * frame.height;
+  cv::Mat diff(frame.height, frame.width, CV_8U);
   const uint8_t* f = frame.data.data();
   const uint8_t* b = background.data.data();
   const uint8_t* l = lo.ptr<uint8_t>(0);
   const uint8_t* h = hi.ptr<uint8_t>(0);
+  uint8_t* d = diff.ptr<uint8_t>(0);
   // A hand-written loop: one pass computing the difference and the shadow
   // test together is cheaper than the chain of cv:: calls it would take.
   for (size_t i = 0; i < n; ++i, f += 3, b += 3, l += 3, h += 3) {
-    int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max({d, int{f[c]} - int{h[c]}, int{l[c]} - int{f[c]}});
-    if (d <= threshold) continue;
-    if (suppress_shadows) {
+    int v = 0;
+    for (int c = 0; c < 3; ++c) v = std::max({v, int{f[c]} - int{h[c]}, int{l[c]} - int{f[c]}});
+    if (v > threshold && suppress_shadows) {
       const int bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
       const int fb = f[0] * b[0] + f[1] * b[1] + f[2] * b[2];
       const double r = bb > 0 ? static_cast<double>(fb) / bb : 0;
       if (r > 0.35 && r < 0.95) {
         double e = 0;  // distance from the darkened background colour
         for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(f[c] - r * b[c]));
-        if (e < 0.25 * threshold * r + 3) continue;
+        if (e < 0.25 * threshold * r + 3) v = 0;
       }
     }
-    mask.data[i] = 255;
+    d[i] = static_cast<uint8_t>(std::min(v, 255));
   }
+  // A pixel on the animal's outline mixes animal and background: it belongs
+  // to the animal when more than half of it is animal, i.e. when its
+  // difference exceeds half of its neighbours' strongest (the pure animal
+  // next to it). A fixed threshold alone grows the outline by a pixel.
+  cv::Mat local;
+  cv::dilate(diff, local, kernel);
+  Image mask = Image::Zeros(frame.width, frame.height, 1);
+  const uint8_t* m = local.ptr<uint8_t>(0);
+  d = diff.ptr<uint8_t>(0);
+  for (size_t i = 0; i < n; ++i)
+    if (d[i] > threshold && 2 * d[i] >= m[i]) mask.data[i] = 255;
   return mask;
 }
 

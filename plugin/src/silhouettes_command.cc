@@ -1,0 +1,118 @@
+#include "keyanim/plugin/silhouettes_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "keyanim/base/staged_dir.h"
+#include "keyanim/plugin/progress.h"
+#include "keyanim/video/silhouettes.h"
+
+namespace keyanim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Numbered(const std::string& dir, int i) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04d.png", i);
+  return (fs::path(dir) / name).string();
+}
+
+// "96x48" -> (96, 48); "1,2,3" -> {1, 2, 3}.
+bool ParseInts(const std::string& text, char sep, std::vector<int>* out) {
+  out->clear();
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find(sep, start), text.size());
+    const std::string part = text.substr(start, end - start);
+    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos) return false;
+    out->push_back(std::stoi(part));
+    start = end + 1;
+  }
+  return true;
+}
+
+Result<SilhouetteOptions> ToOptions(const SilhouettesCommandOptions& c) {
+  SilhouetteOptions o;
+  KEYANIM_ASSIGN_OR_RETURN(o.method, ParseMethod(c.method));
+  std::vector<int> v;
+  if (!ParseInts(c.size, 'x', &v) || v.size() != 2)
+    return InvalidArgument("--size '" + c.size + "': expected WxH, e.g. 96x48");
+  o.width = v[0], o.height = v[1];
+  o.background_path = c.background;
+  if (!c.color.empty()) {
+    if (!ParseInts(c.color, ',', &v) || v.size() != 3)
+      return InvalidArgument("--color '" + c.color + "': expected B,G,R in 0..255");
+    for (int i = 0; i < 3; ++i) o.hint_color[i] = v[i];
+  }
+  if (!c.pixel.empty()) {
+    if (!ParseInts(c.pixel, ',', &v) || v.size() != 2)
+      return InvalidArgument("--pixel '" + c.pixel + "': expected X,Y");
+    o.hint_x = v[0], o.hint_y = v[1];
+  }
+  if (c.threshold >= 0) o.diff_threshold = c.threshold;
+  if (c.sigma >= 0) o.blur_sigma = c.sigma;
+  KEYANIM_RETURN_IF_ERROR(o.Validate());
+  return o;
+}
+
+void PrintSummary(const SilhouettesCommandOptions& c, const Silhouettes& s,
+                  const std::vector<double>& iou) {
+  double mean = 0;
+  for (double v : iou) mean += v / iou.size();
+  if (c.json) {
+    nlohmann::json j = {{"out", c.out},
+                        {"frames", s.size()},
+                        {"method", MethodName(s.method)},
+                        {"width", s.width},
+                        {"height", s.height},
+                        {"crop", {s.crop_width, s.crop_height}},
+                        {"background", s.background}};
+    if (!iou.empty()) j["iou"] = {{"per_frame", iou}, {"mean", mean}};
+    std::printf("%s\n", j.dump(1).c_str());
+    return;
+  }
+  if (!c.quiet)
+    std::printf("silhouettes: %d frames, method %s, %dx%d (crop %.1fx%.1f px) -> %s\n", s.size(),
+                MethodName(s.method).c_str(), s.width, s.height, s.crop_width, s.crop_height,
+                c.out.c_str());
+  if (iou.empty()) return;
+  for (size_t i = 0; i < iou.size(); ++i) std::printf("frame %04zu IoU %.4f\n", i, iou[i]);
+  std::printf("mean IoU %.4f over %zu frames\n", mean, iou.size());
+}
+
+}  // namespace
+
+Status RunSilhouettes(const SilhouettesCommandOptions& c) {
+  KEYANIM_ASSIGN_OR_RETURN(SilhouetteOptions options, ToOptions(c));
+  if (c.out.empty()) return InvalidArgument("--out is required");
+  if (!c.truth.empty() && !fs::is_directory(c.truth))
+    return NotFound(c.truth + ": no such folder of truth masks");
+  KEYANIM_ASSIGN_OR_RETURN(StagedDir staged, StagedDir::Create(c.out));
+  const std::string masks = (fs::path(staged.path()) / "masks").string();
+  std::error_code ec;
+  fs::create_directories(masks, ec);
+  if (ec) return IoError(masks + ": cannot create folder: " + ec.message());
+  std::vector<double> iou;
+  options.on_mask = [&](int i, const Image& mask) -> Status {
+    KEYANIM_RETURN_IF_ERROR(WriteImage(Numbered(masks, i), mask));
+    if (c.truth.empty()) return Status::Ok();
+    const std::string truth_file = Numbered(c.truth, i);
+    KEYANIM_ASSIGN_OR_RETURN(Image truth, ReadImage(truth_file, 1));
+    Result<double> v = MaskIoU(mask, truth);
+    if (!v.ok()) return v.status().WithContext(truth_file);
+    iou.push_back(*v);
+    return Status::Ok();
+  };
+  TerminalProgress bar(c.quiet || c.json);
+  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, ExtractSilhouettes(c.input, options, bar.Callback()));
+  KEYANIM_RETURN_IF_ERROR(WriteSilhouetteFiles(s, staged.path()));
+  KEYANIM_RETURN_IF_ERROR(staged.Commit());
+  bar.Finish();
+  PrintSummary(c, s, iou);
+  return Status::Ok();
+}
+
+}  // namespace keyanim
