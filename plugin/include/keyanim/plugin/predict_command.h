@@ -15,7 +15,7 @@ namespace keyanim {
 
 // Defaults of the key model, chosen by measurement (docs/results.md).
 inline constexpr const char* kDefaultVariant = "affine";
-inline constexpr const char* kDefaultBlend = "euler";
+inline constexpr const char* kDefaultBlend = "quaternion";
 
 // Loads key poses for `keys` onto `rig` from `poses_path`, by extension:
 //  * .csv: a ground-truth CSV (<anim>.gt.csv); key k's pose is CSV frame
