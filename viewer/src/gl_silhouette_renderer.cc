@@ -19,7 +19,9 @@
 namespace keyanim {
 namespace {
 
-constexpr int kMaxAtlasSide = 4096;
+// Small atlases: llvmpipe bins per 64x64 tile, and measured batches got
+// slower per image with a 4096-wide atlas than with a 512 one.
+constexpr int kMaxAtlasSide = 512;
 
 const char* kWhiteFragment = R"(#version 330 core
 in vec3 v_world;
@@ -174,9 +176,8 @@ Result<std::vector<Image>> GlSilhouetteRenderer::RenderBatch(
     const std::vector<SilhouettePose>& poses, const PinholeCamera& camera,
     SilhouetteGeometry geometry) {
   for (const SilhouettePose& p : poses) KEYANIM_RETURN_IF_ERROR(Check(p, camera, geometry));
-  if (camera.width > kMaxAtlasSide || camera.height > kMaxAtlasSide)
-    return InvalidArgument("silhouette renderer: image larger than " +
-                           std::to_string(kMaxAtlasSide) + " pixels");
+  if (camera.width > 8192 || camera.height > 8192)
+    return InvalidArgument("silhouette renderer: image larger than " + "8192 pixels");
   const int cols = std::max(1, std::min<int>(kMaxAtlasSide / camera.width, poses.size()));
   const int max_rows = std::max(1, kMaxAtlasSide / camera.height);
   std::vector<Image> out;
