@@ -177,7 +177,7 @@ Result<std::vector<Image>> GlSilhouetteRenderer::RenderBatch(
     SilhouetteGeometry geometry) {
   for (const SilhouettePose& p : poses) KEYANIM_RETURN_IF_ERROR(Check(p, camera, geometry));
   if (camera.width > 8192 || camera.height > 8192)
-    return InvalidArgument("silhouette renderer: image larger than " + "8192 pixels");
+    return InvalidArgument("silhouette renderer: image larger than 8192 pixels");
   const int cols = std::max(1, std::min<int>(kMaxAtlasSide / camera.width, poses.size()));
   const int max_rows = std::max(1, kMaxAtlasSide / camera.height);
   std::vector<Image> out;
