@@ -103,7 +103,9 @@ class VideoSource : public FrameSource {
     cap_.release();
     bool opened = false;
     try {
-      opened = cap_.open(path_, cv::CAP_FFMPEG) || cap_.open(path_, cv::CAP_ANY);
+      // FFmpeg only: the other backends (GStreamer) add pages of warnings on
+      // a bad file and decode nothing FFmpeg cannot.
+      opened = cap_.open(path_, cv::CAP_FFMPEG);
     } catch (const cv::Exception& e) {
       return DataLoss(BaseName(path_) + ": cannot open video: " + e.what());
     }

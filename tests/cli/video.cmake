@@ -1,0 +1,46 @@
+# `keyanim silhouettes` on the bundled clip, and its bad-input errors.
+set(_sil_clip ${PROJECT_SOURCE_DIR}/assets/clips/horse_breed_gallop_plate)
+set(_sil_tmp ${CMAKE_BINARY_DIR}/test_tmp/cli_video)
+file(MAKE_DIRECTORY ${_sil_tmp})
+
+add_test(NAME cli_silhouettes_plate
+  COMMAND ${KEYANIM_EXE} silhouettes ${_sil_clip}/clip.mp4 --out ${_sil_tmp}/plate
+          --truth ${_sil_clip}/masks)
+# 12 frames, the method auto picks with background.png beside the clip, and a
+# mean IoU of at least 0.90 against the exact masks.
+set_tests_properties(cli_silhouettes_plate PROPERTIES
+  PASS_REGULAR_EXPRESSION "mean IoU 0\\.(9[0-9]|[0-9]9)[0-9]* over 12 frames")
+
+add_test(NAME cli_silhouettes_plate_json
+  COMMAND ${KEYANIM_EXE} silhouettes ${_sil_clip}/clip.mp4 --out ${_sil_tmp}/plate_json
+          --size 64x32 --json)
+set_tests_properties(cli_silhouettes_plate_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"method\": \"background\"[^}]*\"width\": 64")
+
+add_test(NAME cli_silhouettes_missing_file
+  COMMAND ${KEYANIM_EXE} silhouettes ${_sil_tmp}/nope.mp4 --out ${_sil_tmp}/missing)
+set_tests_properties(cli_silhouettes_missing_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "error: .*nope\\.mp4: no such file")
+
+# The first 1000 bytes of a real mp4: cannot be opened; nothing is written.
+file(READ ${_sil_clip}/clip.mp4 _sil_head LIMIT 1000 HEX)
+string(REGEX REPLACE "([0-9a-f][0-9a-f])" "\\\\x\\1" _sil_head_esc "${_sil_head}")
+add_test(NAME cli_silhouettes_corrupt_video
+  COMMAND sh -c "printf '${_sil_head_esc}' > ${_sil_tmp}/broken.mp4 && rm -rf ${_sil_tmp}/broken_out && ! ${KEYANIM_EXE} silhouettes ${_sil_tmp}/broken.mp4 --out ${_sil_tmp}/broken_out 2>&1 | tee /dev/stderr | grep -q 'broken.mp4: cannot open video' && echo MATCH_FAILED; test ! -e ${_sil_tmp}/broken_out && echo NOTHING_WRITTEN")
+set_tests_properties(cli_silhouettes_corrupt_video PROPERTIES
+  PASS_REGULAR_EXPRESSION "NOTHING_WRITTEN" FAIL_REGULAR_EXPRESSION "MATCH_FAILED")
+
+# A clip of the background only: no animal, non-zero exit, no output folder.
+add_test(NAME cli_silhouettes_no_animal
+  COMMAND sh -c "rm -rf ${_sil_tmp}/bgonly ${_sil_tmp}/bgonly_out && mkdir -p ${_sil_tmp}/bgonly/frames && cp ${_sil_clip}/background.png ${_sil_tmp}/bgonly/frames/0000.png && cp ${_sil_clip}/background.png ${_sil_tmp}/bgonly/frames/0001.png && cp ${_sil_clip}/background.png ${_sil_tmp}/bgonly/ && ${KEYANIM_EXE} silhouettes ${_sil_tmp}/bgonly/frames --out ${_sil_tmp}/bgonly_out; echo rc=$?; test ! -e ${_sil_tmp}/bgonly_out && echo NOTHING_WRITTEN")
+set_tests_properties(cli_silhouettes_no_animal PROPERTIES
+  PASS_REGULAR_EXPRESSION "0000\\.png: no animal found.*rc=1.*NOTHING_WRITTEN")
+
+add_test(NAME cli_silhouettes_empty_folder
+  COMMAND sh -c "rm -rf ${_sil_tmp}/empty && mkdir -p ${_sil_tmp}/empty && ${KEYANIM_EXE} silhouettes ${_sil_tmp}/empty --out ${_sil_tmp}/empty_out")
+set_tests_properties(cli_silhouettes_empty_folder PROPERTIES
+  PASS_REGULAR_EXPRESSION "empty: no frames")
+
+add_test(NAME cli_silhouettes_bad_size
+  COMMAND ${KEYANIM_EXE} silhouettes ${_sil_clip}/clip.mp4 --out ${_sil_tmp}/bad --size 96by48)
+set_tests_properties(cli_silhouettes_bad_size PROPERTIES PASS_REGULAR_EXPRESSION "--size '96by48'")
