@@ -22,5 +22,6 @@ void RegisterVideoCommands(CLI::App& app, Dispatcher& dispatcher);    // silhoue
 void RegisterModelCommands(CLI::App& app, Dispatcher& dispatcher);    // analyze, keys
 void RegisterPredictCommands(CLI::App& app, Dispatcher& dispatcher);  // predict, evaluate, run
 void RegisterViewerCommands(CLI::App& app, Dispatcher& dispatcher);   // view, render
+void RegisterCyclesCommands(CLI::App& app, Dispatcher& dispatcher);   // cycles, loop, report
 
 }  // namespace keyanim::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   keyanim::cli::RegisterModelCommands(app, dispatcher);
   keyanim::cli::RegisterPredictCommands(app, dispatcher);
   keyanim::cli::RegisterViewerCommands(app, dispatcher);
+  keyanim::cli::RegisterCyclesCommands(app, dispatcher);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,114 @@
+// Gait cycles and motion statistics (method.md section 6; study fig. 5.7-5.9):
+// the gait period, the cycle starts at the local maxima of the first
+// component, the cycles cut and resampled to one length, the mean cycle of
+// positions and velocities, per-phase Gaussians P(X_t), P(V_t) and a
+// linear-Gaussian dynamics P(V_t | V_{t-1}).
+//
+// Units: frames (video frame indices, 0-based) and trajectory units (PCA
+// projections, or whatever the columns of the input hold). Velocities are
+// per frame: V_t = X_{t+1} - X_t.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "keyanim/base/status.h"
+
+namespace keyanim {
+
+struct PeriodOptions {
+  // Periods searched, in frames: [min_period, max_fraction * n]. The clip
+  // must hold at least 1 / max_fraction cycles' worth of frames.
+  double min_period = 4.0;
+  double max_fraction = 0.5;
+  // The period is the first lag whose normalised difference is below
+  // `threshold` times the deepest one (a YIN-style pick): multiples of the
+  // period are about as deep, sub-multiples (a half-period symmetric gait)
+  // are clearly shallower over all components together.
+  double threshold = 1.25;
+  Status Validate() const;
+};
+
+struct PeriodEstimate {
+  double period = 0;           // frames, sub-frame (parabolic refinement)
+  int lag = 0;                 // the integer lag picked
+  Eigen::VectorXd difference;  // d(T) for T = 0..max lag: mean_t |x_{t+T} - x_t|^2 / mean |x|^2
+};
+
+// Period of the rows of `x` (n x m, rows = frames): the lag minimising the
+// mean squared difference between frames T apart over all columns (for PCA
+// trajectories this is the silhouettes' image-space distance). Errors:
+// InvalidArgument for too few frames (< 2 * min_period / max_fraction... see
+// options), non-finite values; FailedPrecondition for a constant signal.
+Result<PeriodEstimate> EstimatePeriod(const Eigen::MatrixXd& x, const PeriodOptions& options = {});
+
+struct CycleOptions {
+  PeriodOptions period;
+  // Columns of the trajectories the statistics use (the leading ones); 0 = all.
+  int num_dims = 8;
+  // Resampled cycle length in samples; 0 = round(period).
+  int length = 0;
+  // Cycle starts: each start is the maximum of the first column within
+  // +- search_fraction * period of the previous start + period.
+  double search_fraction = 0.25;
+  // Ridge weight of the dynamics fit, relative to the mean squared velocity.
+  double ridge = 1e-6;
+  Status Validate() const;
+};
+
+// One linear-Gaussian model V_t = A V_{t-1} + b + e, e ~ N(0, noise_cov).
+struct VelocityDynamics {
+  Eigen::MatrixXd a;          // d x d
+  Eigen::VectorXd b;          // d
+  Eigen::MatrixXd noise_cov;  // d x d, residual covariance
+  double r2 = 0;              // fraction of the velocity variance explained
+  int num_pairs = 0;          // (V_{t-1}, V_t) pairs fitted
+};
+
+struct CycleAnalysis {
+  int num_frames = 0;       // n
+  int num_dims = 0;         // d: leading trajectory columns used
+  double fps = 0;           // as given (0 = unknown)
+  PeriodEstimate period;    // from all d columns
+  std::vector<int> starts;  // cycle starts (frames), increasing
+  // Cycle i spans [starts[i], ends[i]] (ends may be fractional: start + period
+  // when no next start is detected but the clip reaches that far).
+  std::vector<double> ends;
+  int length = 0;                       // L: samples per resampled cycle (phase l / L)
+  std::vector<Eigen::MatrixXd> cycles;  // K cycles, each L x d (position at phase l/L)
+  Eigen::MatrixXd mean;                 // L x d: mean cycle of positions, P(X_t) means
+  Eigen::MatrixXd stddev;               // L x d: per-phase, per-dimension std (0 with K = 1)
+  Eigen::MatrixXd velocity_mean;        // L x d: per frame, V at phase l
+  Eigen::MatrixXd velocity_stddev;      // L x d
+  // Pooled over phases: covariance of X - mean(phase) and V - velocity_mean(phase).
+  Eigen::MatrixXd position_residual_cov;  // d x d
+  Eigen::MatrixXd velocity_residual_cov;  // d x d
+  VelocityDynamics dynamics;              // fitted on the clip's own consecutive frames
+
+  int num_cycles() const { return static_cast<int>(cycles.size()); }
+  double period_seconds() const { return fps > 0 ? period.period / fps : 0; }
+};
+
+// `trajectories` n x m (raw PCA projections, rows = frames); `locate` n x >= 1
+// (same rows; column 0 is the curve whose maxima mark the starts, e.g. the
+// Fourier-filtered first component; pass `trajectories` when not filtered).
+// FailedPrecondition when no complete cycle fits in the clip.
+Result<CycleAnalysis> AnalyzeCycles(const Eigen::MatrixXd& trajectories,
+                                    const Eigen::MatrixXd& locate, double fps,
+                                    const CycleOptions& options = {});
+
+// Resamples the rows of x over the fractional frame span [begin, end] to L
+// samples at begin + l (end - begin) / L, l = 0..L-1 (linear interpolation;
+// the end itself is the next cycle's phase 0). Rows outside are clamped.
+Eigen::MatrixXd ResampleSpan(const Eigen::MatrixXd& x, double begin, double end, int length);
+
+// Sidecar file MODEL.cycles.json (docs/formats.md "cycles file").
+std::string CyclesPath(const std::string& model_path);
+std::string CyclesToJson(const CycleAnalysis& analysis, const std::string& model_path);
+Status SaveCycles(const std::string& path, const CycleAnalysis& analysis,
+                  const std::string& model_path);
+// NotFound / DataLoss name the file.
+Result<CycleAnalysis> LoadCycles(const std::string& path);
+
+}  // namespace keyanim

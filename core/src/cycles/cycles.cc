@@ -1,0 +1,216 @@
+#include "keyanim/cycles/cycles.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace keyanim {
+
+Status PeriodOptions::Validate() const {
+  if (!(min_period >= 2)) return InvalidArgument("period options: min period must be >= 2 frames");
+  if (!(max_fraction > 0 && max_fraction <= 1))
+    return InvalidArgument("period options: max fraction must be in (0, 1]");
+  if (!(threshold >= 1)) return InvalidArgument("period options: threshold must be >= 1");
+  return Status::Ok();
+}
+
+Status CycleOptions::Validate() const {
+  KEYANIM_RETURN_IF_ERROR(period.Validate());
+  if (num_dims < 0) return InvalidArgument("cycle options: num dims must be >= 0");
+  if (length < 0 || length == 1) return InvalidArgument("cycle options: length must be 0 or >= 2");
+  if (!(search_fraction > 0 && search_fraction < 0.5))
+    return InvalidArgument("cycle options: search fraction must be in (0, 0.5)");
+  if (!(ridge >= 0)) return InvalidArgument("cycle options: ridge must be >= 0");
+  return Status::Ok();
+}
+
+// The difference function is O(n^2 m) by hand: n is a clip's frame count
+// (hundreds), so an FFT-based autocorrelation would buy nothing measurable and
+// the direct sum keeps every lag's normalisation exact.
+Result<PeriodEstimate> EstimatePeriod(const Eigen::MatrixXd& x, const PeriodOptions& options) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  const int n = static_cast<int>(x.rows());
+  if (!x.allFinite()) return InvalidArgument("period: non-finite trajectory values");
+  const int min_lag = static_cast<int>(std::ceil(options.min_period));
+  const int max_lag = static_cast<int>(std::floor(options.max_fraction * n));
+  if (x.cols() < 1 || max_lag < min_lag)
+    return InvalidArgument("period: " + std::to_string(n) + " frames cannot hold two cycles of " +
+                           std::to_string(min_lag) + " frames or more");
+  const Eigen::RowVectorXd mu = x.colwise().mean();
+  const double var = (x.rowwise() - mu).squaredNorm() / n;
+  if (!(var > 0)) return FailedPrecondition("period: the trajectories are constant");
+  PeriodEstimate est;
+  const int top = std::min(max_lag + 1, n - 2);
+  est.difference = Eigen::VectorXd::Zero(top + 1);
+  for (int lag = 1; lag <= top; ++lag) {
+    const int count = n - lag;
+    est.difference(lag) =
+        (x.bottomRows(count) - x.topRows(count)).squaredNorm() / count / (2 * var);
+  }
+  const Eigen::VectorXd& d = est.difference;
+  double deepest = std::numeric_limits<double>::infinity();
+  for (int lag = min_lag; lag <= max_lag; ++lag) deepest = std::min(deepest, d(lag));
+  int pick = -1;
+  for (int lag = min_lag; lag <= max_lag && pick < 0; ++lag) {
+    const bool left = d(lag) <= d(lag - 1);
+    const bool right = lag + 1 > top || d(lag) <= d(lag + 1);
+    if (left && right && d(lag) <= options.threshold * deepest) pick = lag;
+  }
+  if (pick < 0) {  // no interior minimum: the deepest lag (e.g. on the range's edge)
+    pick = min_lag;
+    for (int lag = min_lag; lag <= max_lag; ++lag)
+      if (d(lag) < d(pick)) pick = lag;
+  }
+  est.lag = pick;
+  est.period = pick;
+  if (pick - 1 >= 1 && pick + 1 <= top) {
+    const double a = d(pick - 1), b = d(pick), c = d(pick + 1);
+    const double den = a - 2 * b + c;
+    if (den > 0) est.period = pick + std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
+  }
+  return est;
+}
+
+Eigen::MatrixXd ResampleSpan(const Eigen::MatrixXd& x, double begin, double end, int length) {
+  Eigen::MatrixXd out(length, x.cols());
+  const int last = static_cast<int>(x.rows()) - 1;
+  for (int l = 0; l < length; ++l) {
+    const double t = std::clamp(begin + l * (end - begin) / length, 0.0, double(last));
+    const int i = std::min(static_cast<int>(std::floor(t)), std::max(0, last - 1));
+    const double f = last == 0 ? 0 : t - i;
+    out.row(l) = (1 - f) * x.row(i) + f * x.row(std::min(i + 1, last));
+  }
+  return out;
+}
+
+namespace {
+
+int ArgMax(const Eigen::VectorXd& v, int lo, int hi) {
+  int best = lo;
+  for (int i = lo + 1; i <= hi; ++i)
+    if (v(i) > v(best)) best = i;
+  return best;
+}
+
+// Starts: the first is the maximum over the first period; each next is the
+// maximum within a window around the previous start + period, so a curve with
+// a second, half-period bump (a symmetric gait) still gives whole cycles.
+// A maximum on a window cut by the clip's end is not trusted.
+std::vector<int> FindStarts(const Eigen::VectorXd& curve, double period, double fraction) {
+  const int n = static_cast<int>(curve.size());
+  std::vector<int> starts;
+  const int first_hi = std::min(n - 1, static_cast<int>(std::ceil(period)) - 1);
+  starts.push_back(ArgMax(curve, 0, first_hi));
+  const int half = std::max(1, static_cast<int>(std::round(fraction * period)));
+  while (true) {
+    const int centre = static_cast<int>(std::round(starts.back() + period));
+    const int lo = std::max(starts.back() + 1, centre - half), hi = centre + half;
+    if (lo > n - 1) break;
+    const int best = ArgMax(curve, lo, std::min(hi, n - 1));
+    if (hi > n - 1 && best == n - 1) break;
+    starts.push_back(best);
+  }
+  return starts;
+}
+
+// Sample covariance of the rows of r (k x d) around zero, over `dof` degrees of freedom.
+Eigen::MatrixXd Covariance(const Eigen::MatrixXd& r, int dof) {
+  return dof > 0 ? Eigen::MatrixXd(r.transpose() * r / dof)
+                 : Eigen::MatrixXd::Zero(r.cols(), r.cols());
+}
+
+VelocityDynamics FitDynamics(const Eigen::MatrixXd& x, double ridge) {
+  const int n = static_cast<int>(x.rows()), d = static_cast<int>(x.cols());
+  VelocityDynamics dyn;
+  const Eigen::MatrixXd v = x.bottomRows(n - 1) - x.topRows(n - 1);
+  const int pairs = n - 2;
+  dyn.num_pairs = std::max(0, pairs);
+  dyn.a = Eigen::MatrixXd::Zero(d, d);
+  dyn.b = Eigen::VectorXd::Zero(d);
+  dyn.noise_cov = Eigen::MatrixXd::Zero(d, d);
+  if (pairs < 1) return dyn;
+  Eigen::MatrixXd z(pairs, d + 1);
+  z.leftCols(d) = v.topRows(pairs);
+  z.col(d).setOnes();
+  const Eigen::MatrixXd y = v.bottomRows(pairs);
+  // A small ridge on A only (never on b) keeps the normal equations solvable
+  // when the velocities span fewer than d dimensions.
+  Eigen::MatrixXd g = z.transpose() * z;
+  const double scale = std::max(1e-300, v.squaredNorm() / v.rows());
+  g.topLeftCorner(d, d).diagonal().array() += ridge * scale * pairs;
+  const Eigen::MatrixXd w = g.ldlt().solve(z.transpose() * y);
+  dyn.a = w.topRows(d).transpose();
+  dyn.b = w.row(d).transpose();
+  const Eigen::MatrixXd e = y - z * w;
+  dyn.noise_cov = Covariance(e, std::max(1, pairs - d - 1));
+  const double total = (y.rowwise() - y.colwise().mean()).squaredNorm();
+  dyn.r2 = total > 0 ? 1 - e.squaredNorm() / total : 0;
+  return dyn;
+}
+
+void PhaseStatistics(const std::vector<Eigen::MatrixXd>& samples, Eigen::MatrixXd* mean,
+                     Eigen::MatrixXd* stddev, Eigen::MatrixXd* pooled_cov) {
+  const int k = static_cast<int>(samples.size());
+  const Eigen::Index len = samples[0].rows(), d = samples[0].cols();
+  *mean = Eigen::MatrixXd::Zero(len, d);
+  for (const auto& s : samples) *mean += s / k;
+  Eigen::MatrixXd sq = Eigen::MatrixXd::Zero(len, d);
+  Eigen::MatrixXd residuals(k * len, d);
+  for (int c = 0; c < k; ++c) {
+    const Eigen::MatrixXd r = samples[c] - *mean;
+    sq += r.cwiseProduct(r);
+    residuals.middleRows(c * len, len) = r;
+  }
+  *stddev = k > 1 ? Eigen::MatrixXd((sq / (k - 1)).cwiseSqrt()) : Eigen::MatrixXd::Zero(len, d);
+  *pooled_cov = Covariance(residuals, static_cast<int>((k - 1) * len));
+}
+
+}  // namespace
+
+Result<CycleAnalysis> AnalyzeCycles(const Eigen::MatrixXd& trajectories,
+                                    const Eigen::MatrixXd& locate, double fps,
+                                    const CycleOptions& options) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  if (locate.rows() != trajectories.rows() || locate.cols() < 1)
+    return InvalidArgument("cycles: the curve locating the starts has " +
+                           std::to_string(locate.rows()) + " rows, the trajectories " +
+                           std::to_string(trajectories.rows()));
+  if (!locate.allFinite()) return InvalidArgument("cycles: non-finite values in the start curve");
+  CycleAnalysis a;
+  a.num_frames = static_cast<int>(trajectories.rows());
+  a.num_dims = options.num_dims > 0
+                   ? std::min<int>(options.num_dims, static_cast<int>(trajectories.cols()))
+                   : static_cast<int>(trajectories.cols());
+  a.fps = fps;
+  const Eigen::MatrixXd x = trajectories.leftCols(a.num_dims);
+  KEYANIM_ASSIGN_OR_RETURN(a.period, EstimatePeriod(x, options.period));
+  const double period = a.period.period;
+  a.starts = FindStarts(locate.col(0), period, options.search_fraction);
+  for (size_t i = 0; i < a.starts.size(); ++i) {
+    if (i + 1 < a.starts.size())
+      a.ends.push_back(a.starts[i + 1]);
+    else if (a.starts[i] + period <= a.num_frames - 1)
+      a.ends.push_back(a.starts[i] + period);
+  }
+  if (a.ends.empty())
+    return FailedPrecondition("cycles: no complete cycle of " + std::to_string(period) +
+                              " frames after the first start (frame " +
+                              std::to_string(a.starts[0]) + ") in " + std::to_string(a.num_frames) +
+                              " frames");
+  a.length = options.length > 0 ? options.length : std::max(2, int(std::lround(period)));
+  std::vector<Eigen::MatrixXd> velocities;
+  for (size_t i = 0; i < a.ends.size(); ++i) {
+    const double b = a.starts[i], e = a.ends[i], step = (e - b) / a.length;
+    const Eigen::MatrixXd s = ResampleSpan(x, b, e + step, a.length + 1);
+    a.cycles.push_back(s.topRows(a.length));
+    // Per frame, whatever the cycle's own length: divide by the sample step.
+    velocities.push_back((s.bottomRows(a.length) - s.topRows(a.length)) / step);
+  }
+  PhaseStatistics(a.cycles, &a.mean, &a.stddev, &a.position_residual_cov);
+  PhaseStatistics(velocities, &a.velocity_mean, &a.velocity_stddev, &a.velocity_residual_cov);
+  a.dynamics = FitDynamics(x, options.ridge);
+  return a;
+}
+
+}  // namespace keyanim

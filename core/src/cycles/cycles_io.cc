@@ -1,0 +1,129 @@
+// The cycles sidecar (docs/formats.md "cycles file"): plain JSON, matrices as
+// arrays of rows, small enough (L x d per array) that a .bin is not worth it.
+#include <nlohmann/json.hpp>
+
+#include "keyanim/base/file_util.h"
+#include "keyanim/cycles/cycles.h"
+
+namespace keyanim {
+namespace {
+
+using nlohmann::json;
+constexpr const char* kFormat = "keyanim-cycles";
+constexpr int kVersion = 1;
+
+json Rows(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+json Vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+// Throws json exceptions on a malformed array; the caller turns them into DataLoss.
+Eigen::MatrixXd ToMatrix(const json& rows, Eigen::Index cols) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), cols);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (static_cast<Eigen::Index>(rows[r].size()) != cols)
+      throw std::runtime_error("a row of " + std::to_string(rows[r].size()) + " values, expected " +
+                               std::to_string(cols));
+    for (Eigen::Index c = 0; c < cols; ++c) m(r, c) = rows[r][c].get<double>();
+  }
+  return m;
+}
+
+Eigen::VectorXd ToVector(const json& a) {
+  const std::vector<double> v = a.get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
+
+std::string CyclesPath(const std::string& model_path) { return model_path + ".cycles.json"; }
+
+std::string CyclesToJson(const CycleAnalysis& a, const std::string& model_path) {
+  json cycles = json::array();
+  for (const auto& c : a.cycles) cycles.push_back(Rows(c));
+  json j = {
+      {"format", kFormat},
+      {"version", kVersion},
+      {"model", model_path},
+      {"num_frames", a.num_frames},
+      {"num_dims", a.num_dims},
+      {"fps", a.fps},
+      {"period_frames", a.period.period},
+      {"period_seconds", a.period_seconds()},
+      {"period_lag", a.period.lag},
+      {"difference", Vec(a.period.difference)},
+      {"starts", a.starts},
+      {"ends", a.ends},
+      {"length", a.length},
+      {"cycles", cycles},
+      {"mean", Rows(a.mean)},
+      {"stddev", Rows(a.stddev)},
+      {"velocity_mean", Rows(a.velocity_mean)},
+      {"velocity_stddev", Rows(a.velocity_stddev)},
+      {"position_residual_cov", Rows(a.position_residual_cov)},
+      {"velocity_residual_cov", Rows(a.velocity_residual_cov)},
+      {"dynamics",
+       {{"a", Rows(a.dynamics.a)},
+        {"b", Vec(a.dynamics.b)},
+        {"noise_cov", Rows(a.dynamics.noise_cov)},
+        {"r2", a.dynamics.r2},
+        {"num_pairs", a.dynamics.num_pairs}}},
+  };
+  return j.dump(1);
+}
+
+Status SaveCycles(const std::string& path, const CycleAnalysis& a, const std::string& model_path) {
+  return WriteFileAtomic(path, CyclesToJson(a, model_path) + "\n");
+}
+
+Result<CycleAnalysis> LoadCycles(const std::string& path) {
+  KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  CycleAnalysis a;
+  try {
+    const json j = json::parse(text);
+    if (j.value("format", "") != kFormat)
+      return DataLoss(path + ": not a keyanim cycles file (format is not \"keyanim-cycles\")");
+    if (j.value("version", 0) != kVersion)
+      return DataLoss(path + ": unsupported cycles file version");
+    a.num_frames = j.at("num_frames").get<int>();
+    a.num_dims = j.at("num_dims").get<int>();
+    a.fps = j.at("fps").get<double>();
+    a.period.period = j.at("period_frames").get<double>();
+    a.period.lag = j.at("period_lag").get<int>();
+    a.period.difference = ToVector(j.at("difference"));
+    a.starts = j.at("starts").get<std::vector<int>>();
+    a.ends = j.at("ends").get<std::vector<double>>();
+    a.length = j.at("length").get<int>();
+    const Eigen::Index d = a.num_dims;
+    for (const auto& c : j.at("cycles")) a.cycles.push_back(ToMatrix(c, d));
+    a.mean = ToMatrix(j.at("mean"), d);
+    a.stddev = ToMatrix(j.at("stddev"), d);
+    a.velocity_mean = ToMatrix(j.at("velocity_mean"), d);
+    a.velocity_stddev = ToMatrix(j.at("velocity_stddev"), d);
+    a.position_residual_cov = ToMatrix(j.at("position_residual_cov"), d);
+    a.velocity_residual_cov = ToMatrix(j.at("velocity_residual_cov"), d);
+    const json& dyn = j.at("dynamics");
+    a.dynamics.a = ToMatrix(dyn.at("a"), d);
+    a.dynamics.b = ToVector(dyn.at("b"));
+    a.dynamics.noise_cov = ToMatrix(dyn.at("noise_cov"), d);
+    a.dynamics.r2 = dyn.at("r2").get<double>();
+    a.dynamics.num_pairs = dyn.at("num_pairs").get<int>();
+  } catch (const std::exception& e) {
+    return DataLoss(path + ": malformed cycles file: " + e.what());
+  }
+  if (a.length < 2 || a.mean.rows() != a.length || a.cycles.empty() ||
+      a.ends.size() != a.cycles.size() || a.starts.size() < a.cycles.size())
+    return DataLoss(path + ": inconsistent cycles file (length, cycles, starts)");
+  for (const auto& c : a.cycles)
+    if (c.rows() != a.length) return DataLoss(path + ": a cycle's length differs from 'length'");
+  return a;
+}
+
+}  // namespace keyanim

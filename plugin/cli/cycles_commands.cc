@@ -1,0 +1,27 @@
+// cycles, loop, report: thin CLI11 wrappers over plugin/cycles_command.h.
+#include <memory>
+
+#include "cli.h"
+#include "keyanim/plugin/cycles_command.h"
+
+namespace keyanim::cli {
+
+void RegisterCyclesCommands(CLI::App& app, Dispatcher& d) {
+  auto c = std::make_shared<CyclesCommandOptions>();
+  CLI::App* cc = app.add_subcommand(
+      "cycles", "Gait period, cycle starts, mean cycle and motion statistics -> MODEL.cycles.json");
+  cc->add_option("model", c->model, "Model file (keyanim analyze)")->required();
+  cc->add_option("--out", c->out, "Cycles file to write (default MODEL.cycles.json)");
+  cc->add_option("--fps", c->fps, "Frame rate (default: the model's, else clip.json)");
+  cc->add_option("--dims", c->dims, "Leading components the statistics use (0 = all)")
+      ->capture_default_str();
+  cc->add_option("--min-period", c->min_period, "Shortest period searched, frames")
+      ->capture_default_str();
+  cc->add_flag("--json", c->json, "Print JSON");
+  cc->callback([c, &d] {
+    c->quiet = d.quiet;
+    d.action = [c] { return RunCycles(*c).status(); };
+  });
+}
+
+}  // namespace keyanim::cli

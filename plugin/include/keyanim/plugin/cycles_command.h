@@ -1,0 +1,52 @@
+// The gait-cycle commands: `keyanim cycles` (period, cycle starts, mean cycle,
+// motion statistics -> MODEL.cycles.json) and `keyanim loop` (the mean cycle
+// of a predicted animation as a seamless looping glb). Shared by the CLI and
+// any other host.
+#pragma once
+
+#include <string>
+
+#include "keyanim/base/status.h"
+#include "keyanim/cycles/cycles.h"
+
+namespace keyanim {
+
+struct CyclesCommandOptions {
+  std::string model;      // analysis model (keyanim analyze)
+  std::string out;        // sidecar to write; empty = MODEL.cycles.json
+  double fps = 0;         // 0: the model's, else clip.json / the silhouettes' source
+  int dims = 8;           // leading components the statistics use (0 = all)
+  double min_period = 4;  // frames
+  bool json = false;      // print the summary as JSON
+  bool quiet = false;
+};
+
+// The frame rate for a model: `fps` when > 0, else the model's, else the
+// clip.json beside the silhouettes' source video (silhouettes.json "source")
+// or in / above the silhouettes folder; 0 when none is found.
+double ResolveModelFps(const std::string& model_path, double fps);
+
+Result<CycleAnalysis> RunCycles(const CyclesCommandOptions& options);
+
+struct LoopCommandOptions {
+  std::string anim;       // glb with the predicted animation (keyanim predict)
+  std::string animation;  // its name; empty = the first
+  std::string cycles;     // MODEL.cycles.json (keyanim cycles)
+  std::string out;        // LOOP.glb
+  bool quiet = false;
+};
+
+struct LoopSummary {
+  int cycles = 0;  // cycles averaged
+  int frames = 0;  // frames of the loop (the closing key repeats frame 0)
+  double fps = 0;
+  double join_max_deg = 0;  // largest joint rotation between the loop's last frame and its first
+  double step_max_deg = 0;  // largest joint rotation between two consecutive loop frames
+};
+
+// Cuts the animation at the cycles' starts, averages the cycles per phase
+// (rotations: hemisphere-aligned normalised quaternion mean; translations:
+// arithmetic mean) and writes one cycle as a glb animation of the same rig.
+Result<LoopSummary> RunLoop(const LoopCommandOptions& options);
+
+}  // namespace keyanim

@@ -1,0 +1,101 @@
+#include "keyanim/plugin/cycles_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "keyanim/model/analysis_model.h"
+
+namespace keyanim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// fps of a clip.json, or 0 when the file is absent or has none.
+double ClipJsonFps(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return 0;
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return 0;
+  const double fps = j.value("fps", 0.0);
+  return fps > 0 ? fps : 0;
+}
+
+// The silhouettes' source video, from silhouettes.json in `folder`, or "".
+std::string SilhouetteSource(const fs::path& folder) {
+  std::ifstream in(folder / "silhouettes.json");
+  if (!in) return "";
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return "";
+  return j.value("source", std::string());
+}
+
+void PrintText(const CycleAnalysis& a, const std::string& out) {
+  std::printf("period: %.2f frames", a.period.period);
+  if (a.fps > 0) std::printf(" = %.3f s at %g fps", a.period_seconds(), a.fps);
+  std::printf(" (lag %d, difference %.3f)\n", a.period.lag, a.period.difference(a.period.lag));
+  std::printf("cycle starts (frames):");
+  for (int s : a.starts) std::printf(" %d", s);
+  std::printf("\n%d complete cycle(s) resampled to %d samples, statistics on %d components\n",
+              a.num_cycles(), a.length, a.num_dims);
+  std::printf("dynamics V_t = A V_t-1 + b: R^2 = %.3f over %d pairs\n", a.dynamics.r2,
+              a.dynamics.num_pairs);
+  std::printf("wrote %s\n", out.c_str());
+}
+
+}  // namespace
+
+double ResolveModelFps(const std::string& model_path, double fps) {
+  if (fps > 0) return fps;
+  Result<AnalysisModel> model = LoadAnalysisModel(model_path);
+  if (!model.ok()) return 0;
+  if (model->fps > 0) return model->fps;
+  const fs::path folder = model->source_folder;
+  const std::string source = SilhouetteSource(folder);
+  std::vector<fs::path> candidates;
+  if (!source.empty()) candidates.push_back(fs::path(source).parent_path() / "clip.json");
+  candidates.push_back(folder / "clip.json");
+  candidates.push_back(folder.parent_path() / "clip.json");
+  for (const fs::path& c : candidates)
+    if (const double f = ClipJsonFps(c); f > 0) return f;
+  return 0;
+}
+
+Result<CycleAnalysis> RunCycles(const CyclesCommandOptions& o) {
+  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, LoadAnalysisModel(o.model));
+  CycleOptions co;
+  co.num_dims = o.dims;
+  co.period.min_period = o.min_period;
+  KEYANIM_RETURN_IF_ERROR(co.Validate().WithContext("cycles"));
+  const double fps = ResolveModelFps(o.model, o.fps);
+  // The maxima are located on the Fourier-filtered first component when the
+  // model has it: the raw curve's noise makes spurious maxima.
+  const Eigen::MatrixXd& locate =
+      model.filtered_trajectories.size() ? model.filtered_trajectories : model.trajectories;
+  Result<CycleAnalysis> a = AnalyzeCycles(model.trajectories, locate, fps, co);
+  if (!a.ok()) return a.status().WithContext(o.model);
+  const std::string out = o.out.empty() ? CyclesPath(o.model) : o.out;
+  KEYANIM_RETURN_IF_ERROR(SaveCycles(out, *a, o.model));
+  if (o.json) {
+    nlohmann::json j = {{"out", out},
+                        {"frames", a->num_frames},
+                        {"fps", a->fps},
+                        {"period_frames", a->period.period},
+                        {"period_seconds", a->period_seconds()},
+                        {"period_lag", a->period.lag},
+                        {"starts", a->starts},
+                        {"ends", a->ends},
+                        {"cycles", a->num_cycles()},
+                        {"length", a->length},
+                        {"dims", a->num_dims},
+                        {"dynamics_r2", a->dynamics.r2}};
+    std::printf("%s\n", j.dump(1).c_str());
+  } else if (!o.quiet) {
+    PrintText(*a, out);
+  }
+  return a;
+}
+
+}  // namespace keyanim
