@@ -274,12 +274,6 @@ ai::SceneSkeleton BuildSkeleton(const SkeletonInputs& in, const std::vector<cons
   return s;
 }
 
-// Nodes that instance each mesh (first instance) and the joint they hang under.
-struct MeshInstance {
-  const aiNode* node = nullptr;
-  int joint = -1;
-};
-
 void FillInfluences(const aiMesh& mesh, const std::map<std::string, int>& joint_index,
                     int rigid_joint, SkinnedMesh* out) {
   const int nv = static_cast<int>(mesh.mNumVertices);
@@ -377,6 +371,62 @@ SkinnedMesh ConvertMesh(const aiMesh& mesh, const Eigen::Matrix4d& to_model,
   return out;
 }
 
+// The first node showing each mesh, and the joint above it (-1: none).
+struct MeshInstance {
+  const aiMesh* mesh = nullptr;
+  int joint = -1;
+};
+
+std::vector<MeshInstance> FindMeshInstances(
+    const aiScene& scene, const std::vector<const aiNode*>& dfs,
+    const std::vector<const aiNode*>& joints, RigFormat format, const Eigen::Matrix4d& to_model,
+    std::map<const aiMesh*, Eigen::Matrix4d>* mesh_to_model) {
+  const bool gltf = format == RigFormat::kGlb || format == RigFormat::kGltf;
+  std::vector<MeshInstance> instances;
+  for (const aiNode* node : dfs)
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+      const aiMesh* mesh = scene.mMeshes[node->mMeshes[i]];
+      if (mesh_to_model->count(mesh)) continue;
+      MeshInstance inst{mesh, -1};
+      for (const aiNode* p = node; p != nullptr && inst.joint < 0; p = p->mParent) {
+        auto it = std::find(joints.begin(), joints.end(), p);
+        if (it != joints.end()) inst.joint = static_cast<int>(it - joints.begin());
+      }
+      // glTF ignores a skinned mesh node's transform: its vertices are in the
+      // space of the inverse bind matrices (the model).
+      (*mesh_to_model)[mesh] = (gltf && mesh->mNumBones > 0)
+                                   ? to_model
+                                   : Eigen::Matrix4d(to_model * ai::NodeWorld(node));
+      instances.push_back(inst);
+    }
+  return instances;
+}
+
+void AddMeshes(const std::vector<MeshInstance>& instances,
+               const std::map<const aiMesh*, Eigen::Matrix4d>& mesh_to_model,
+               const std::map<std::string, int>& joint_index, const RigImportOptions& options,
+               RigImportReport* report, Rig* rig) {
+  const auto rest_model = rig->skeleton.RestModelMatrices();
+  for (const MeshInstance& inst : instances) {
+    const aiMesh* mesh = inst.mesh;
+    if (mesh->mNumBones == 0 && inst.joint < 0) {
+      if (report)
+        report->warnings.push_back(rig->source_path + ": mesh '" + mesh->mName.C_Str() +
+                                   "' is neither skinned nor under a joint; skipped");
+      continue;
+    }
+    SkinnedMesh m =
+        ConvertMesh(*mesh, mesh_to_model.at(mesh), joint_index, inst.joint, options, report);
+    m.inverse_bind.assign(rig->skeleton.num_joints(), Eigen::Matrix4d::Identity());
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const int j = joint_index.at(mesh->mBones[b]->mName.C_Str());
+      m.inverse_bind[j] = rest_model[j].inverse();
+    }
+    if (mesh->mNumBones == 0) m.inverse_bind[inst.joint] = rest_model[inst.joint].inverse();
+    rig->meshes.push_back(std::move(m));
+  }
+}
+
 unsigned ImportFlags(RigFormat format) {
   // Triangulate only; no PreTransformVertices / OptimizeGraph (they would bake
   // or drop joint nodes), no LimitBoneWeights (done here, with a warning), no
@@ -445,26 +495,9 @@ Result<Rig> ImportRigImpl(const std::string& path, const RigImportOptions& optio
   for (size_t j = 0; j < inputs.joints.size(); ++j)
     joint_index[inputs.joints[j]->mName.C_Str()] = static_cast<int>(j);
 
-  // Mesh instances: the first node showing each mesh, and the joint above it.
   std::map<const aiMesh*, Eigen::Matrix4d> mesh_to_model;
-  std::vector<std::pair<const aiMesh*, MeshInstance>> instances;
-  const bool gltf = format == RigFormat::kGlb || format == RigFormat::kGltf;
-  for (const aiNode* node : dfs)
-    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-      const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
-      if (mesh_to_model.count(mesh)) continue;
-      MeshInstance inst{node, -1};
-      for (const aiNode* p = node; p != nullptr && inst.joint < 0; p = p->mParent)
-        if (auto it = joint_index.find(p->mName.C_Str());
-            it != joint_index.end() && inputs.joints[it->second] == p)
-          inst.joint = it->second;
-      // glTF ignores a skinned mesh node's transform: its vertices are in the
-      // space of the inverse bind matrices (the model).
-      mesh_to_model[mesh] = (gltf && mesh->mNumBones > 0)
-                                ? frame.to_model
-                                : Eigen::Matrix4d(frame.to_model * ai::NodeWorld(node));
-      instances.push_back({mesh, inst});
-    }
+  const std::vector<MeshInstance> instances =
+      FindMeshInstances(*scene, dfs, inputs.joints, format, frame.to_model, &mesh_to_model);
   inputs.bind = BindMatrices(*scene, by_name, mesh_to_model);
   ai::SceneSkeleton skel = BuildSkeleton(inputs, dfs);
 
@@ -475,24 +508,7 @@ Result<Rig> ImportRigImpl(const std::string& path, const RigImportOptions& optio
   rig.source_forward_axis = frame.forward_axis;
   rig.unit_scale_applied = frame.unit_scale;
   rig.skeleton = skel.skeleton;
-  const auto rest_model = rig.skeleton.RestModelMatrices();
-  for (const auto& [mesh, inst] : instances) {
-    if (mesh->mNumBones == 0 && inst.joint < 0) {
-      if (report)
-        report->warnings.push_back(path + ": mesh '" + mesh->mName.C_Str() +
-                                   "' is neither skinned nor under a joint; skipped");
-      continue;
-    }
-    SkinnedMesh m =
-        ConvertMesh(*mesh, mesh_to_model[mesh], joint_index, inst.joint, options, report);
-    m.inverse_bind.assign(rig.skeleton.num_joints(), Eigen::Matrix4d::Identity());
-    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
-      const int j = joint_index.at(mesh->mBones[b]->mName.C_Str());
-      m.inverse_bind[j] = rest_model[j].inverse();
-    }
-    if (mesh->mNumBones == 0) m.inverse_bind[inst.joint] = rest_model[inst.joint].inverse();
-    rig.meshes.push_back(std::move(m));
-  }
+  AddMeshes(instances, mesh_to_model, joint_index, options, report, &rig);
   if (options.require_skin && rig.meshes.empty())
     return FailedPrecondition(path + ": no skin: no mesh is bound to the skeleton");
 
