@@ -22,6 +22,20 @@ void RegisterCyclesCommands(CLI::App& app, Dispatcher& d) {
     c->quiet = d.quiet;
     d.action = [c] { return RunCycles(*c).status(); };
   });
+
+  auto l = std::make_shared<LoopCommandOptions>();
+  CLI::App* lc = app.add_subcommand(
+      "loop", "Mean gait cycle of a predicted animation -> seamless looping glb");
+  lc->add_option("anim", l->anim, "Animation glb with one frame per video frame (keyanim predict)")
+      ->required();
+  lc->add_option("--cycles", l->cycles, "Cycles file (keyanim cycles: MODEL.cycles.json)")
+      ->required();
+  lc->add_option("--animation", l->animation, "Animation name (default: the first)");
+  lc->add_option("--out", l->out, "Looping glb to write")->required();
+  lc->callback([l, &d] {
+    l->quiet = d.quiet;
+    d.action = [l] { return RunLoop(*l).status(); };
+  });
 }
 
 }  // namespace keyanim::cli

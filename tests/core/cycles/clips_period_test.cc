@@ -8,35 +8,16 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
-#include "keyanim/cycles/cycles.h"
-#include "keyanim/model/analysis_model.h"
-#include "keyanim/video/silhouettes.h"
+#include "clip_cycles_support.h"
 #include "test_data.h"
 
 namespace keyanim {
 namespace {
 
-struct ClipInfo {
-  int frames = 0, cycle_frames = 0;
-  double fps = 0;
-};
-
-ClipInfo ReadClipInfo(const std::string& path) {
-  std::ifstream in(path);
-  const nlohmann::json j = nlohmann::json::parse(in);
-  return {j.at("frames").get<int>(), j.at("cycle_frames").get<int>(), j.at("fps").get<double>()};
-}
-
-Result<CycleAnalysis> CyclesOf(const Silhouettes& s, double fps) {
-  Eigen::MatrixXd x(s.size(), static_cast<Eigen::Index>(s.width) * s.height);
-  for (int i = 0; i < s.size(); ++i)
-    for (size_t p = 0; p < s.images[i].data.size(); ++p) x(i, p) = s.images[i].data[p] / 255.0;
-  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel m, AnalyzeFrames(x, s.width, s.height));
-  return AnalyzeCycles(m.trajectories, m.filtered_trajectories, fps);
-}
+using testing::ClipInfo;
+using testing::CyclesOf;
+using testing::ReadClipInfo;
 
 void Check(const std::string& clip, const std::string& source, const Result<Silhouettes>& s,
            const ClipInfo& info) {
@@ -66,13 +47,7 @@ TEST_P(ClipPeriod, ExactMasks) {
   const std::string dir = testing::DataPath("clips/" + clip);
   const ClipInfo info = ReadClipInfo(dir + "/clip.json");
   const std::string tmp = testing::TempDir("clip_period_" + clip);
-  const Result<Image> first = ReadImage(dir + "/masks/0000.png", 1);
-  ASSERT_TRUE(first.ok());
-  ASSERT_TRUE(WriteImage(tmp + "/black.png", Image::Zeros(first->width, first->height, 3)).ok());
-  SilhouetteOptions o;
-  o.method = SilhouetteMethod::kBackground;
-  o.background_path = tmp + "/black.png";
-  Check(clip, "exact", ExtractSilhouettes(dir + "/masks", o), info);
+  Check(clip, "exact", testing::ExactMaskSilhouettes(dir, tmp), info);
 }
 
 TEST_P(ClipPeriod, OwnSegmentation) {

@@ -42,6 +42,7 @@ struct LoopSummary {
   double fps = 0;
   double join_max_deg = 0;  // largest joint rotation between the loop's last frame and its first
   double step_max_deg = 0;  // largest joint rotation between two consecutive loop frames
+  double seam_step_deg = 0;  // the same including the seam (last frame -> first)
 };
 
 // Cuts the animation at the cycles' starts, averages the cycles per phase

@@ -1,0 +1,133 @@
+// The mean-cycle loop: on a synthetic periodic clip, and on the horse_breed
+// gallop as the pan clip shows it (cycles found from the exact masks), where
+// the loop must reproduce the rig's own gallop cycle.
+#include "keyanim/cycles/loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "clip_cycles_support.h"
+#include "keyanim/anim/ground_truth.h"
+#include "keyanim/exporter/rig_import.h"
+#include "test_data.h"
+
+namespace keyanim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Joint 0 rotates about z by 30 sin(2 pi t / period) degrees, joint 1 about x
+// by 20 cos(...); joint 0 also translates along x by sin.
+Transform PoseAt(double t, double period, int joint) {
+  const double ph = 2 * kPi * t / period;
+  Transform x;
+  if (joint == 0) {
+    x.rotation = Eigen::AngleAxisd(30 * kPi / 180 * std::sin(ph), Eigen::Vector3d::UnitZ());
+    x.translation = Eigen::Vector3d(std::sin(ph), 0, 0);
+  } else {
+    x.rotation = Eigen::AngleAxisd(20 * kPi / 180 * std::cos(ph), Eigen::Vector3d::UnitX());
+  }
+  return x;
+}
+
+TEST(MeanCycleLoop, SyntheticPeriodicClip) {
+  const double period = 12.5;
+  Clip clip;
+  clip.fps = 25;
+  clip.name = "walk";
+  for (int f = 0; f < 60; ++f) clip.frames.push_back({PoseAt(f, period, 0), PoseAt(f, period, 1)});
+  clip.has_translation = {true, false};
+  std::vector<double> begins, ends;
+  for (int k = 0; k < 4; ++k)
+    begins.push_back(2 + k * period), ends.push_back(2 + (k + 1) * period);
+  Result<LoopResult> r = MeanCycleLoop(clip, begins, ends);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->cycles, 4);
+  ASSERT_EQ(r->clip.num_frames(), 13);  // lround(12.5)
+  EXPECT_EQ(r->clip.name, "walk_loop");
+  EXPECT_EQ(r->clip.fps, 25);
+  for (int l = 0; l < 13; ++l) {
+    const double t = 2 + l * period / 13;
+    for (int j = 0; j < 2; ++j)
+      // Slerp between frames approximates the sine: within a fraction of a degree.
+      EXPECT_LT(AngleBetweenDeg(r->clip.frames[l][j].rotation, PoseAt(t, period, j).rotation), 0.3)
+          << l << " " << j;
+    EXPECT_NEAR(r->clip.frames[l][0].translation.x(), std::sin(2 * kPi * t / period), 0.02);
+  }
+  EXPECT_LT(r->join_deg, 0.3);
+  // A seamless loop: the seam step is no larger than the loop's own steps.
+  EXPECT_LE(r->seam_step_deg, r->max_step_deg + 0.3);
+  EXPECT_GT(r->max_step_deg, 5);  // the motion is real: 30 deg * 2 pi / 13 per frame at most
+}
+
+TEST(MeanCycleLoop, HemisphereAlignedAverage) {
+  // The same rotation stored as q and -q in two spans averages to q, not to garbage.
+  Clip clip;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  for (int f = 0; f < 9; ++f) {
+    Transform x;
+    x.rotation = f < 4 ? q : Eigen::Quaterniond(-q.coeffs());
+    clip.frames.push_back({x});
+  }
+  clip.has_translation = {false};
+  Result<LoopResult> r = MeanCycleLoop(clip, {0, 5}, {3, 8});
+  ASSERT_TRUE(r.ok());
+  for (const auto& frame : r->clip.frames) EXPECT_LT(AngleBetweenDeg(frame[0].rotation, q), 1e-6);
+}
+
+TEST(MeanCycleLoop, Errors) {
+  Clip clip;
+  clip.frames.assign(10, std::vector<Transform>(1));
+  EXPECT_FALSE(MeanCycleLoop(clip, {}, {}).ok());
+  EXPECT_FALSE(MeanCycleLoop(clip, {0}, {12}).ok());  // beyond the clip
+  EXPECT_FALSE(MeanCycleLoop(clip, {5}, {5}).ok());   // empty span
+  EXPECT_FALSE(MeanCycleLoop(clip, {0, 2}, {4}).ok());
+}
+
+// The gallop as the pan clip shows it, cut at the cycles found from the masks:
+// every cycle is the rig's own 30-frame gallop, so the loop's frame l must be
+// the gallop frame the first start shows, plus l.
+TEST(MeanCycleLoop, HorseBreedGallopPanReproducesTheRigCycle) {
+  KEYANIM_REQUIRE_DATA("clips/horse_breed_gallop_pan/masks/0000.png");
+  KEYANIM_REQUIRE_DATA("rigs/horse_breed/horse_breed.glb");
+  const std::string dir = testing::DataPath("clips/horse_breed_gallop_pan");
+  const std::string tmp = testing::TempDir("loop_horse_breed");
+  const testing::ClipInfo info = testing::ReadClipInfo(dir + "/clip.json");
+  Result<Silhouettes> s = testing::ExactMaskSilhouettes(dir, tmp);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  Result<CycleAnalysis> cycles = testing::CyclesOf(*s, info.fps);
+  ASSERT_TRUE(cycles.ok()) << cycles.status().message();
+
+  Result<Rig> rig = ImportRig(testing::DataPath("rigs/horse_breed/horse_breed.glb"));
+  ASSERT_TRUE(rig.ok()) << rig.status().message();
+  const Clip* gallop = rig->FindClip("gallop");
+  ASSERT_NE(gallop, nullptr);
+  Result<FrameMap> map = ReadFrameMap(dir + "/clip.json");
+  ASSERT_TRUE(map.ok());
+  Result<Clip> video = ResampleByFrameMap(*gallop, &*map, info.frames, "gallop");
+  ASSERT_TRUE(video.ok()) << video.status().message();
+
+  std::vector<double> begins(cycles->starts.begin(), cycles->starts.begin() + cycles->ends.size());
+  Result<LoopResult> loop = MeanCycleLoop(*video, begins, cycles->ends);
+  ASSERT_TRUE(loop.ok()) << loop.status().message();
+  EXPECT_EQ(loop->clip.num_frames(), info.cycle_frames);
+  double worst = 0;
+  for (int l = 0; l < loop->clip.num_frames(); ++l) {
+    const int anim = (map->anim_frame[cycles->starts[0]] + l) % info.cycle_frames;
+    for (size_t j = 0; j < gallop->frames[anim].size(); ++j)
+      worst = std::max(worst, AngleBetweenDeg(loop->clip.frames[l][j].rotation,
+                                              gallop->frames[anim][j].rotation));
+  }
+  std::printf(
+      "[ LOOP     ] horse_breed gallop: %d cycles, %d frames, worst joint %.3f deg "
+      "from the rig's cycle, closing %.3f deg, step %.2f / seam %.2f deg\n",
+      loop->cycles, loop->clip.num_frames(), worst, loop->join_deg, loop->max_step_deg,
+      loop->seam_step_deg);
+  EXPECT_LT(worst, 0.5);
+  EXPECT_LT(loop->join_deg, 0.5);
+  EXPECT_LE(loop->seam_step_deg, loop->max_step_deg + 0.5);
+}
+
+}  // namespace
+}  // namespace keyanim
