@@ -18,4 +18,5 @@ trap 'rm -f "$TMP"' EXIT
   done
 } > "$TMP"
 mv "$TMP" "$OUT"
+chmod 644 "$OUT"
 echo "wrote $OUT"

@@ -102,7 +102,11 @@ Result<double> KeyError(const ClipData& d, const Eigen::MatrixXd& p, const std::
   return sum / count;
 }
 
-std::string Fmt(const Result<double>& r) { return r.ok() ? fmt::format("{:.2f}", *r) : "singular"; }
+// A failed figure: a singular key set, or an exhaustive search refused as too long.
+std::string Fmt(const Result<double>& r) {
+  if (r.ok()) return fmt::format("{:.2f}", *r);
+  return r.status().message().find("singular") != std::string::npos ? "singular" : "-";
+}
 
 Result<std::vector<int>> CriterionKeys(const std::string& criterion, const Eigen::MatrixXd& p,
                                        int nc, const std::string& variant,

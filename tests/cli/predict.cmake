@@ -1,0 +1,12 @@
+# ctest on the real binary: keyanim run / predict / evaluate on the bundled
+# sample (assets/), and the bad-input cases of issue 3.
+set(_predict_check ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/predict_check.cmake)
+foreach(mode sample keys_out_of_range keys_repeated too_many_keys singular poses_missing joint_mismatch)
+  add_test(NAME cli.predict.${mode}
+           COMMAND ${CMAKE_COMMAND} -DEXE=${KEYANIM_EXE} -DMODE=${mode}
+                   -DASSETS=${PROJECT_SOURCE_DIR}/assets -DWORK=${KEYANIM_TEST_TMP_DIR}/cli_predict/${mode}
+                   -P ${_predict_check})
+endforeach()
+add_test(NAME cli.predict.missing_model
+         COMMAND ${KEYANIM_EXE} predict /nonexistent/model.json --keys 0,1 --poses x.csv --rig x.glb --out never)
+set_tests_properties(cli.predict.missing_model PROPERTIES WILL_FAIL TRUE)
