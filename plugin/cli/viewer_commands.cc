@@ -2,6 +2,9 @@
 // `keyanim view` (the GLFW viewer).
 #include "cli.h"
 #include "keyanim/plugin/render_command.h"
+#ifdef KEYANIM_HAVE_VIEWER
+#include "keyanim/viewer/viewer_app.h"
+#endif
 
 namespace keyanim::cli {
 
@@ -27,6 +30,24 @@ void RegisterViewerCommands(CLI::App& app, Dispatcher& dispatcher) {
     r->quiet = dispatcher.quiet;
     dispatcher.action = [r] { return RunRender(*r); };
   });
+#ifdef KEYANIM_HAVE_VIEWER
+  auto v = std::make_shared<ViewerOptions>();
+  CLI::App* view = app.add_subcommand("view", "Play a rig's animations in a window (GLFW + ImGui)");
+  view->add_option("file", v->file, "Rig file (.glb, .gltf, .fbx, .dae)")->required();
+  view->add_option("--animation", v->animation, "Animation to start with (default: the first)");
+  view->add_option("--video", v->video, "Clip shown in the inset, synced with the animation");
+  view->add_option("--silhouettes", v->silhouettes, "Folder of silhouettes/masks, synced");
+  view->add_option("--mode", v->mode, "skinned | pieces | ellipsoids | skeleton")
+      ->check(CLI::IsMember({"skinned", "pieces", "ellipsoids", "skeleton"}))
+      ->capture_default_str();
+  view->add_option("--screenshot", v->screenshot, "Render one frame to this PNG and exit");
+  view->add_option("--frame", v->frame, "Frame for --screenshot")->capture_default_str();
+  view->add_option("--size", v->size, "Window / screenshot size WxH")->capture_default_str();
+  view->add_flag("--screenshot-window", v->screenshot_window,
+                 "Take --screenshot through a real window (default: headless EGL)");
+  view->add_option("--exit-after", v->exit_after_frames, "Close after N frames (tests)");
+  view->callback([v, &dispatcher] { dispatcher.action = [v] { return RunViewer(*v); }; });
+#endif
 }
 
 }  // namespace keyanim::cli
