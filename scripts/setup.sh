@@ -9,6 +9,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libtinygltf-dev libspectra-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
+  chromium  # headless test of keyanim report (tests/cli/cycles.cmake)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

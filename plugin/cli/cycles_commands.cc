@@ -3,6 +3,7 @@
 
 #include "cli.h"
 #include "keyanim/plugin/cycles_command.h"
+#include "keyanim/plugin/report_command.h"
 
 namespace keyanim::cli {
 
@@ -35,6 +36,23 @@ void RegisterCyclesCommands(CLI::App& app, Dispatcher& d) {
   lc->callback([l, &d] {
     l->quiet = d.quiet;
     d.action = [l] { return RunLoop(*l).status(); };
+  });
+
+  auto r = std::make_shared<ReportCommandOptions>();
+  CLI::App* rc = app.add_subcommand(
+      "report", "Self-contained HTML report (inline SVG plots, embedded silhouettes) of a model");
+  rc->add_option("model", r->model, "Model file (keyanim analyze)")->required();
+  rc->add_option("--out", r->out, "HTML file to write")->required();
+  rc->add_option("--cycles", r->cycles, "Cycles file (default MODEL.cycles.json, else computed)");
+  rc->add_option("--keys", r->keys, "Key frames to highlight, 0-based (default: condition)")
+      ->delimiter(',');
+  rc->add_option("--count,-n", r->num_keys, "Number of keys the criteria choose")
+      ->capture_default_str();
+  rc->add_option("--max-thumbnails", r->max_thumbnails, "Contact sheet size (every k-th frame)")
+      ->capture_default_str();
+  rc->callback([r, &d] {
+    r->quiet = d.quiet;
+    d.action = [r] { return RunReport(*r); };
   });
 }
 
