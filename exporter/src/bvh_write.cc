@@ -92,11 +92,15 @@ Result<std::string> BvhText(const Skeleton& skeleton, const Clip& clip,
   const int nj = skeleton.num_joints();
   std::vector<bool> with_position(nj, false);
   for (int j = 0; j < nj; ++j) {
-    with_position[j] =
-        skeleton.parents[j] < 0 || (!clip.has_translation.empty() && clip.has_translation[j]);
+    with_position[j] = skeleton.parents[j] < 0;
+    if (!clip.has_translation.empty()) {
+      with_position[j] = with_position[j] || clip.has_translation[j];
+      continue;
+    }
+    // No channel flags: a translation off the rest by more than float noise.
     for (int f = 0; f < clip.num_frames() && !with_position[j]; ++f)
       with_position[j] =
-          (clip.frames[f][j].translation - skeleton.rest_local[j].translation).norm() > 1e-9;
+          (clip.frames[f][j].translation - skeleton.rest_local[j].translation).norm() > 1e-5;
   }
   Writer w{skeleton, with_position, options, {}, {}};
   w.out << std::setprecision(options.precision) << "HIERARCHY\n";

@@ -8,8 +8,8 @@
 //    "End Site" of offset a quarter of the leaf's own OFFSET (0, 0.1, 0 rig
 //    units when that is zero), which only gives importers a bone length.
 //  * CHANNELS: 6 (Xposition Yposition Zposition + 3 rotations) for root joints
-//    and joints whose local translation moves (Clip::has_translation, or
-//    translation off the rest); 3 rotations for the others.
+//    and joints with Clip::has_translation set (a clip without flags: whose
+//    translation leaves the rest by more than 1e-5); 3 rotations for the others.
 //  * Position channels hold the joint's FULL local translation (they replace
 //    OFFSET, as Blender's and Assimp's importers read them).
 //  * Rotation channels: the joint's full local rotation (BVH frames carry no
