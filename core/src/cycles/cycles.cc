@@ -11,7 +11,7 @@ Status PeriodOptions::Validate() const {
   if (!(min_period >= 2)) return InvalidArgument("period options: min period must be >= 2 frames");
   if (!(max_fraction > 0 && max_fraction <= 1))
     return InvalidArgument("period options: max fraction must be in (0, 1]");
-  if (!(threshold >= 1)) return InvalidArgument("period options: threshold must be >= 1");
+  if (!(tolerance >= 0)) return InvalidArgument("period options: tolerance must be >= 0");
   return Status::Ok();
 }
 
@@ -49,13 +49,14 @@ Result<PeriodEstimate> EstimatePeriod(const Eigen::MatrixXd& x, const PeriodOpti
         (x.bottomRows(count) - x.topRows(count)).squaredNorm() / count / (2 * var);
   }
   const Eigen::VectorXd& d = est.difference;
-  double deepest = std::numeric_limits<double>::infinity();
-  for (int lag = min_lag; lag <= max_lag; ++lag) deepest = std::min(deepest, d(lag));
+  double deepest = std::numeric_limits<double>::infinity(), mean = 0;
+  for (int lag = min_lag; lag <= max_lag; ++lag)
+    deepest = std::min(deepest, d(lag)), mean += d(lag) / (max_lag - min_lag + 1);
   int pick = -1;
   for (int lag = min_lag; lag <= max_lag && pick < 0; ++lag) {
     const bool left = d(lag) <= d(lag - 1);
     const bool right = lag + 1 > top || d(lag) <= d(lag + 1);
-    if (left && right && d(lag) <= options.threshold * deepest) pick = lag;
+    if (left && right && d(lag) <= deepest + options.tolerance * mean) pick = lag;
   }
   if (pick < 0) {  // no interior minimum: the deepest lag (e.g. on the range's edge)
     pick = min_lag;

@@ -91,7 +91,9 @@ TEST(AnalyzeCycles, StartsAtMaximaAndMeanCycle) {
 
 TEST(AnalyzeCycles, SpreadAndPooledCovariance) {
   // Cycle k is scaled by 1 + 0.1 (k - 1) (k = 0, 1, 2): per-phase std is 0.1 |x|.
-  const int period = 16, n = 3 * period + 1;
+  // Half a cycle more after the third, so its end (the fourth start, 48) is a
+  // detected maximum and every span is exactly [16 k, 16 (k + 1)].
+  const int period = 16, n = 3 * period + 8;
   Eigen::MatrixXd x(n, 1);
   for (int t = 0; t < n; ++t) {
     const int k = std::min(t / period, 2);

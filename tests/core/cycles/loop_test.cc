@@ -50,10 +50,11 @@ TEST(MeanCycleLoop, SyntheticPeriodicClip) {
   for (int l = 0; l < 13; ++l) {
     const double t = 2 + l * period / 13;
     for (int j = 0; j < 2; ++j)
-      // Slerp between frames approximates the sine: within a fraction of a degree.
-      EXPECT_LT(AngleBetweenDeg(r->clip.frames[l][j].rotation, PoseAt(t, period, j).rotation), 0.3)
+      // Slerp between frames approximates the sine: linear interpolation's error
+      // h^2 / 8 |f''| = 30 deg (2 pi / 12.5)^2 / 8 = 0.95 deg at most.
+      EXPECT_LT(AngleBetweenDeg(r->clip.frames[l][j].rotation, PoseAt(t, period, j).rotation), 1.0)
           << l << " " << j;
-    EXPECT_NEAR(r->clip.frames[l][0].translation.x(), std::sin(2 * kPi * t / period), 0.02);
+    EXPECT_NEAR(r->clip.frames[l][0].translation.x(), std::sin(2 * kPi * t / period), 0.035);
   }
   EXPECT_LT(r->join_deg, 0.3);
   // A seamless loop: the seam step is no larger than the loop's own steps.

@@ -102,16 +102,26 @@ TEST_F(Report, NumbersBehindThePlots) {
       EXPECT_DOUBLE_EQ(j["trajectories_filtered"][k][t].get<double>(),
                        model_.filtered_trajectories(t, k));
     }
-  // PC1 of a period-10 motion over 4 cycles: one maximum and one minimum per
-  // cycle (ends excluded), 10 frames apart, maxima at the filtered curve's peaks.
-  const std::vector<int> mx = j["maxima"][0], mn = j["minima"][0];
-  ASSERT_GE(mx.size(), 3u);
-  ASSERT_GE(mn.size(), 3u);
-  for (size_t i = 1; i < mx.size(); ++i) EXPECT_EQ(mx[i] - mx[i - 1], 10);
-  for (int t : mx) {
-    EXPECT_GT(model_.filtered_trajectories(t, 0), model_.filtered_trajectories(t - 1, 0));
-    EXPECT_GT(model_.filtered_trajectories(t, 0), model_.filtered_trajectories(t + 1, 0));
+  // Extrema: exactly the frames of the filtered curves strictly above (below)
+  // both neighbouring values, per plotted component; the symmetric synthetic
+  // motion makes exact two-frame plateaus, which count once at their first frame.
+  for (int k = 0; k < c; ++k) {
+    std::vector<std::pair<double, int>> runs;  // (value, first frame) of equal-value runs
+    for (int t = 0; t < 40; ++t) {
+      const double v = model_.filtered_trajectories(t, k);
+      if (runs.empty() || runs.back().first != v) runs.push_back({v, t});
+    }
+    std::vector<int> mx, mn;
+    for (size_t r = 1; r + 1 < runs.size(); ++r) {
+      if (runs[r].first > runs[r - 1].first && runs[r].first > runs[r + 1].first)
+        mx.push_back(runs[r].second);
+      if (runs[r].first < runs[r - 1].first && runs[r].first < runs[r + 1].first)
+        mn.push_back(runs[r].second);
+    }
+    EXPECT_EQ(j["maxima"][k].get<std::vector<int>>(), mx) << k;
+    EXPECT_EQ(j["minima"][k].get<std::vector<int>>(), mn) << k;
   }
+  EXPECT_GE(j["maxima"][0].size(), 3u);  // at least one per cycle, 4 cycles, ends excluded
   // Cycles: the period is 10 frames, the starts are PC1 maxima.
   ASSERT_TRUE(j.contains("cycles"));
   EXPECT_NEAR(j["cycles"]["period_frames"].get<double>(), 10, 0.5);

@@ -22,11 +22,13 @@ struct PeriodOptions {
   // must hold at least 1 / max_fraction cycles' worth of frames.
   double min_period = 4.0;
   double max_fraction = 0.5;
-  // The period is the first lag whose normalised difference is below
-  // `threshold` times the deepest one (a YIN-style pick): multiples of the
-  // period are about as deep, sub-multiples (a half-period symmetric gait)
-  // are clearly shallower over all components together.
-  double threshold = 1.25;
+  // The period is the first local minimum of the normalised difference d(T)
+  // within `tolerance` * mean(d) of the deepest one (a YIN-style pick):
+  // multiples of the period are about as deep, sub-multiples (the half period
+  // of a left/right symmetric gait) are clearly shallower over all components
+  // together. Absolute rather than relative to the deepest: with a fractional
+  // period a multiple can be several times deeper than the period itself.
+  double tolerance = 0.1;
   Status Validate() const;
 };
 
