@@ -41,8 +41,9 @@ struct PeriodEstimate {
 // Period of the rows of `x` (n x m, rows = frames): the lag minimising the
 // mean squared difference between frames T apart over all columns (for PCA
 // trajectories this is the silhouettes' image-space distance). Errors:
-// InvalidArgument for too few frames (< 2 * min_period / max_fraction... see
-// options), non-finite values; FailedPrecondition for a constant signal.
+// InvalidArgument when max_fraction * n < min_period (too few frames for the
+// periods searched), no column, non-finite values; FailedPrecondition for a
+// constant signal.
 Result<PeriodEstimate> EstimatePeriod(const Eigen::MatrixXd& x, const PeriodOptions& options = {});
 
 struct CycleOptions {
