@@ -1,4 +1,5 @@
 // keyanim run: video -> silhouettes -> analysis -> keys -> (poses) -> animation.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "keyanim/model/key_model.h"
 #include "keyanim/plugin/predict_command.h"
 #include "keyanim/plugin/progress.h"
+#include "keyanim/plugin/report_command.h"
 #include "predict_internal.h"
 
 namespace keyanim {
@@ -61,8 +63,27 @@ Result<ModelInput> Analyse(const RunCommandOptions& o, int* frames) {
   AnalysisModel model;
   KEYANIM_ASSIGN_OR_RETURN(ModelInput in, ModelInputFromSilhouettes(s, o.fourier, &model));
   model.source_folder = o.out_dir;
+  // The report's contact sheet finds the silhouettes through these names.
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(fs::path(o.out_dir) / "silhouettes"))
+    if (e.path().extension() == ".png") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  if (static_cast<int>(files.size()) == model.num_frames) model.frame_files = files;
   KEYANIM_RETURN_IF_ERROR(SaveAnalysisModel((fs::path(o.out_dir) / "model.json").string(), model));
   return in;
+}
+
+// The report is part of every run, so a user can look at what was found.
+Status WriteRunReport(const RunCommandOptions& o, const std::vector<int>& keys) {
+  ReportCommandOptions ro;
+  ro.model = (fs::path(o.out_dir) / "model.json").string();
+  ro.out = (fs::path(o.out_dir) / "report.html").string();
+  ro.keys = keys;
+  ro.num_keys = o.num_keys;
+  ro.quiet = true;
+  KEYANIM_RETURN_IF_ERROR(RunReport(ro));
+  if (!o.quiet) std::printf("wrote %s\n", ro.out.c_str());
+  return Status::Ok();
 }
 
 }  // namespace
@@ -105,7 +126,7 @@ Status RunRun(const RunCommandOptions& o) {
         "frames %s (frame numbers = video frames), save it as glTF/FBX, then run again with "
         "--poses <that file>.\n",
         path.c_str(), FormatKeys(keys).c_str());
-    return Status::Ok();
+    return WriteRunReport(o, keys);
   }
   KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses,
                            LoadKeyPoses(o.poses, o.frame_map, o.poses_animation, rig, keys));
@@ -122,7 +143,7 @@ Status RunRun(const RunCommandOptions& o) {
                                                built, poses, po, &written));
   if (!o.quiet)
     for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());
-  return Status::Ok();
+  return WriteRunReport(o, keys);
 }
 
 }  // namespace keyanim
