@@ -10,6 +10,25 @@
 
 namespace keyanim::internal {
 
+// A fixed background prepared for subtracting it from many frames: its 3x3
+// per-channel range (computed once, not per frame) and a per-pixel threshold.
+struct Subtractor {
+  Image background;  // BGR
+  Image lo, hi;      // per-channel minimum / maximum over the 3x3 neighbourhood
+  Image threshold;   // channels 1: a pixel is foreground when its difference exceeds this
+};
+Subtractor MakeSubtractor(const Image& background, int threshold);
+// Foreground mask of `frame` (same size as the background), by the rule of
+// SubtractBackground in segmentation.h with the subtractor's thresholds.
+Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows);
+// Raises the threshold where the background itself differs from how the
+// video shows it (a sharp edge the codec smears, the horizon line): per
+// pixel, a high percentile of the difference over the sampled frames in
+// which the pixel is away from the animal (found with `first_threshold`), plus
+// a small margin. Pixels the animal always covers keep the base threshold.
+void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
+                     double max_hole_fraction, Subtractor* s);
+
 // Per-pixel median (per channel) of same-sized BGR frames.
 Image MedianImage(const std::vector<const Image*>& frames);
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "background_model.h"
 #include "keyanim/video/segmentation.h"
 
 namespace keyanim {
@@ -166,6 +167,117 @@ Image CleanMask(const Image& mask, double max_hole_fraction) {
   return FromMat(keep);
 }
 
+namespace {
+
+// Largest per-channel distance of `frame` to the background's 3x3 range.
+// The range, not the pixel itself: the video's compression (4:2:0 chroma,
+// blocking) moves sharp background edges by a pixel, which would otherwise
+// light up every edge of the plate.
+cv::Mat Difference(const Image& frame, const internal::Subtractor& s) {
+  cv::Mat above, below, d3;
+  cv::subtract(View(frame), View(s.hi), above);  // saturating: 0 inside the range
+  cv::subtract(View(s.lo), View(frame), below);
+  cv::max(above, below, d3);
+  cv::Mat diff(frame.height, frame.width, CV_8U);
+  const uint8_t* p = d3.ptr<uint8_t>(0);
+  uint8_t* d = diff.ptr<uint8_t>(0);
+  const size_t n = static_cast<size_t>(frame.width) * frame.height;
+  for (size_t i = 0; i < n; ++i, p += 3) d[i] = std::max({p[0], p[1], p[2]});
+  return diff;
+}
+
+// Pixels that are a darker copy of the background (a cast shadow) get 0.
+void SuppressShadows(const Image& frame, const internal::Subtractor& s, cv::Mat* diff) {
+  const uint8_t* t = s.threshold.data.data();
+  uint8_t* d = diff->ptr<uint8_t>(0);
+  const size_t n = static_cast<size_t>(frame.width) * frame.height;
+  for (size_t i = 0; i < n; ++i) {
+    if (d[i] <= t[i]) continue;
+    const uint8_t* f = &frame.data[3 * i];
+    const uint8_t* b = &s.background.data[3 * i];
+    const int bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+    const int fb = f[0] * b[0] + f[1] * b[1] + f[2] * b[2];
+    const double r = bb > 0 ? static_cast<double>(fb) / bb : 0;
+    if (r <= 0.35 || r >= 0.95) continue;
+    double e = 0;  // distance from the darkened background colour
+    for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(f[c] - r * b[c]));
+    if (e < 0.25 * t[i] * r + 3) d[i] = 0;
+  }
+}
+
+// A pixel on the animal's outline mixes animal and background: it belongs
+// to the animal when more than half of it is animal, i.e. when its
+// difference exceeds half of its neighbours' strongest (the pure animal
+// next to it). A fixed threshold alone grows the outline by a pixel.
+Image Threshold(const cv::Mat& diff, const Image& threshold) {
+  cv::Mat local;
+  cv::dilate(diff, local, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  Image mask = Image::Zeros(diff.cols, diff.rows, 1);
+  const uint8_t* d = diff.ptr<uint8_t>(0);
+  const uint8_t* m = local.ptr<uint8_t>(0);
+  const uint8_t* t = threshold.data.data();
+  for (size_t i = 0; i < mask.data.size(); ++i)
+    mask.data[i] = d[i] > t[i] && 2 * d[i] >= m[i] ? 255 : 0;
+  return mask;
+}
+
+}  // namespace
+
+namespace internal {
+
+Subtractor MakeSubtractor(const Image& background, int threshold) {
+  Subtractor s;
+  s.background = background;
+  cv::Mat lo, hi;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::erode(View(background), lo, kernel);
+  cv::dilate(View(background), hi, kernel);
+  s.lo = FromMat(lo), s.hi = FromMat(hi);
+  s.threshold = Image::Zeros(background.width, background.height, 1);
+  std::fill(s.threshold.data.begin(), s.threshold.data.end(),
+            static_cast<uint8_t>(std::clamp(threshold, 0, 255)));
+  return s;
+}
+
+Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows) {
+  cv::Mat diff = Difference(frame, s);
+  if (suppress_shadows) SuppressShadows(frame, s, &diff);
+  return Threshold(diff, s.threshold);
+}
+
+void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
+                     double max_hole_fraction, Subtractor* s) {
+  constexpr double kPercentile = 0.75;  // robust to frames where a leg was missed
+  constexpr int kMargin = 3, kMaxThreshold = 60, kMinSamples = 3;
+  const size_t px = s->threshold.data.size();
+  Subtractor first = *s;
+  std::fill(first.threshold.data.begin(), first.threshold.data.end(),
+            static_cast<uint8_t>(std::clamp(first_threshold, 0, 255)));
+  // Away from the animal: outside its first-pass mask grown by 3 pixels (the
+  // outline pixels the first pass missed must not count as background).
+  const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7));
+  std::vector<cv::Mat> diffs, near;
+  for (const Image* f : frames) {
+    diffs.push_back(Difference(*f, first));
+    const Image m = CleanMask(Threshold(diffs.back(), first.threshold), max_hole_fraction);
+    near.emplace_back();
+    cv::dilate(View(m), near.back(), grow);
+  }
+  std::vector<uint8_t> v(frames.size());
+  for (size_t i = 0; i < px; ++i) {
+    size_t count = 0;
+    for (size_t k = 0; k < frames.size(); ++k)
+      if (!near[k].data[i]) v[count++] = diffs[k].data[i];
+    if (count < kMinSamples) continue;
+    const size_t at = static_cast<size_t>(kPercentile * (count - 1));
+    std::nth_element(v.begin(), v.begin() + at, v.begin() + count);
+    const int t = std::min(kMaxThreshold, v[at] + kMargin);
+    s->threshold.data[i] = static_cast<uint8_t>(std::max<int>(s->threshold.data[i], t));
+  }
+}
+
+}  // namespace internal
+
 Result<Image> SubtractBackground(const Image& frame, const Image& background, int threshold,
                                  bool suppress_shadows) {
   if (frame.width != background.width || frame.height != background.height || frame.channels != 3 ||
@@ -173,50 +285,8 @@ Result<Image> SubtractBackground(const Image& frame, const Image& background, in
     return InvalidArgument("background is " + std::to_string(background.width) + "x" +
                            std::to_string(background.height) + ", frames are " +
                            std::to_string(frame.width) + "x" + std::to_string(frame.height));
-  // The difference is taken to the range of the background over a 3x3
-  // neighbourhood, not to the pixel itself: the video's compression (4:2:0
-  // chroma, blocking) moves sharp background edges by a pixel, which would
-  // otherwise light up every edge of the plate (the horizon line).
-  cv::Mat lo, hi;
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  cv::erode(View(background), lo, kernel);
-  cv::dilate(View(background), hi, kernel);
-  const size_t n = static_cast<size_t>(frame.width) * frame.height;
-  cv::Mat diff(frame.height, frame.width, CV_8U);
-  const uint8_t* f = frame.data.data();
-  const uint8_t* b = background.data.data();
-  const uint8_t* l = lo.ptr<uint8_t>(0);
-  const uint8_t* h = hi.ptr<uint8_t>(0);
-  uint8_t* d = diff.ptr<uint8_t>(0);
-  // A hand-written loop: one pass computing the difference and the shadow
-  // test together is cheaper than the chain of cv:: calls it would take.
-  for (size_t i = 0; i < n; ++i, f += 3, b += 3, l += 3, h += 3) {
-    int v = 0;
-    for (int c = 0; c < 3; ++c) v = std::max({v, int{f[c]} - int{h[c]}, int{l[c]} - int{f[c]}});
-    if (v > threshold && suppress_shadows) {
-      const int bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
-      const int fb = f[0] * b[0] + f[1] * b[1] + f[2] * b[2];
-      const double r = bb > 0 ? static_cast<double>(fb) / bb : 0;
-      if (r > 0.35 && r < 0.95) {
-        double e = 0;  // distance from the darkened background colour
-        for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(f[c] - r * b[c]));
-        if (e < 0.25 * threshold * r + 3) v = 0;
-      }
-    }
-    d[i] = static_cast<uint8_t>(std::min(v, 255));
-  }
-  // A pixel on the animal's outline mixes animal and background: it belongs
-  // to the animal when more than half of it is animal, i.e. when its
-  // difference exceeds half of its neighbours' strongest (the pure animal
-  // next to it). A fixed threshold alone grows the outline by a pixel.
-  cv::Mat local;
-  cv::dilate(diff, local, kernel);
-  Image mask = Image::Zeros(frame.width, frame.height, 1);
-  const uint8_t* m = local.ptr<uint8_t>(0);
-  d = diff.ptr<uint8_t>(0);
-  for (size_t i = 0; i < n; ++i)
-    if (d[i] > threshold && 2 * d[i] >= m[i]) mask.data[i] = 255;
-  return mask;
+  return internal::Subtract(frame, internal::MakeSubtractor(background, threshold),
+                            suppress_shadows);
 }
 
 Image CropSilhouette(const Image& mask, double cx, double cy, double crop_width, double crop_height,

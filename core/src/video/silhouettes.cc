@@ -53,7 +53,8 @@ class FrameSampler {
 // Decoded frames kept for the second pass while they fit the budget.
 struct FrameCache {
   int64_t budget = 0, bytes = 0;
-  bool complete = true;  // false once a frame did not fit: decode again
+  bool complete = true;    // false once a frame did not fit: decode again
+  bool whole_clip = true;  // false: only the clip's first frames, the source continues
   std::vector<Image> frames;
   void Add(const Image& f) {
     if (!complete) return;
@@ -71,10 +72,11 @@ struct FrameCache {
 // What the first pass learns, and what the second pass segments with.
 struct Plan {
   SilhouetteMethod method = SilhouetteMethod::kBackground;
-  std::string background_path;  // given background, if any
-  Image background;             // fixed camera: given or median
-  internal::Mosaic mosaic;      // pan
-  internal::ColorModel color;   // color (fitted on frame 0 in the second pass)
+  std::string background_path;      // given background, if any
+  Image background;                 // fixed camera: given or median
+  internal::Subtractor subtractor;  // fixed camera: the background prepared for subtraction
+  internal::Mosaic mosaic;          // pan
+  internal::ColorModel color;       // color (fitted on frame 0 in the second pass)
   bool color_fitted = false;
   std::vector<Offset> offsets;  // per frame, pan only
   FrameCache cache;
@@ -135,6 +137,19 @@ double MotionRange(const std::vector<Offset>& offsets) {
   return std::max(hi[0] - lo[0], hi[1] - lo[1]);
 }
 
+// Fixed camera: the subtraction thresholds, from up to 16 of the sampled frames.
+void PrepareSubtractor(const std::vector<const Image*>& samples, const SilhouetteOptions& options,
+                       Plan* plan) {
+  const int quiet = options.quiet_threshold > 0 ? options.quiet_threshold : options.diff_threshold;
+  plan->subtractor = internal::MakeSubtractor(plan->background, quiet);
+  if (options.quiet_threshold == 0) return;
+  std::vector<const Image*> some;
+  const size_t n = samples.size(), k = std::min<size_t>(n, 16);
+  for (size_t i = 0; i < k; ++i) some.push_back(samples[i * n / k]);
+  internal::LearnNoiseFloor(some, options.diff_threshold, options.max_hole_fraction,
+                            &plan->subtractor);
+}
+
 // Decides the method and runs the first pass where the method needs one.
 Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptions& options,
                Plan* plan, const ProgressFn& progress) {
@@ -151,6 +166,18 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
                              BaseName(src.path()) + " frames are " + std::to_string(src.width()) +
                              "x" + std::to_string(src.height()));
     plan->method = SilhouetteMethod::kBackground, plan->background_path = bg;
+    // The noise floor is learnt on the clip's first frames, which are kept
+    // and segmented first; the rest streams on (one decode, no clip cache).
+    plan->cache.whole_clip = false;
+    Image frame;
+    while (plan->cache.frames.size() < 16) {
+      KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
+      if (!got) break;
+      plan->cache.frames.push_back(std::move(frame));
+    }
+    std::vector<const Image*> head;
+    for (const Image& f : plan->cache.frames) head.push_back(&f);
+    PrepareSubtractor(head, options, plan);
     return Status::Ok();
   }
   const bool track = m != SilhouetteMethod::kBackground;
@@ -162,6 +189,7 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   plan->method = m;
   if (m == SilhouetteMethod::kBackground) {
     plan->background = internal::MedianImage(sampler.Frames());
+    PrepareSubtractor(sampler.Frames(), options, plan);
     return Status::Ok();
   }
   std::vector<Offset> sample_offsets;
@@ -187,8 +215,7 @@ Result<Image> Segment(const Image& frame, int index, const SilhouetteOptions& op
       return SubtractBackground(frame, window, options.diff_threshold, options.suppress_shadows);
     }
     default:
-      return SubtractBackground(frame, plan->background, options.diff_threshold,
-                                options.suppress_shadows);
+      return internal::Subtract(frame, plan->subtractor, options.suppress_shadows);
   }
 }
 
@@ -211,20 +238,18 @@ BoxMask CutBox(const Image& mask, const MaskMoments& m) {
 Status SegmentAll(FrameSource& src, const SilhouetteOptions& options, Plan* plan, Silhouettes* out,
                   std::vector<BoxMask>* boxes, const ProgressFn& progress) {
   const bool from_cache = plan->cache.complete && !plan->cache.frames.empty();
+  const int cached = from_cache ? static_cast<int>(plan->cache.frames.size()) : 0;
   if (!from_cache && src.position() != 0) KEYANIM_RETURN_IF_ERROR(src.Rewind());
-  const double start =
-      plan->method == SilhouetteMethod::kPan ||
-              (plan->background_path.empty() && plan->method == SilhouetteMethod::kBackground)
-          ? 0.4
-          : 0.0;
+  const double start = plan->method == SilhouetteMethod::kColor ? 0.0 : 0.4;
   const int64_t min_area =
       static_cast<int64_t>(std::ceil(options.min_area_fraction * src.width() * src.height()));
   Image frame;
   for (int i = 0;; ++i) {
     const Image* f = &frame;
-    if (from_cache) {
-      if (i >= static_cast<int>(plan->cache.frames.size())) break;
+    if (i < cached) {
       f = &plan->cache.frames[i];
+    } else if (from_cache && plan->cache.whole_clip) {
+      break;
     } else {
       KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
       if (!got) break;
@@ -301,6 +326,7 @@ Status SilhouetteOptions::Validate() const {
   if (!(margin >= 0) || margin > 5) return bad("margin must be in [0, 5]");
   if (color_clusters < 2 || color_clusters > 16) return bad("color clusters must be in 2..16");
   if (diff_threshold < 1 || diff_threshold > 254) return bad("threshold must be in 1..254");
+  if (quiet_threshold < 0 || quiet_threshold > 254) return bad("quiet threshold must be in 0..254");
   if (!(min_area_fraction >= 0) || min_area_fraction >= 1) return bad("min area fraction");
   if (!(max_hole_fraction >= 0)) return bad("max hole fraction must be >= 0");
   if (background_samples < 3) return bad("background samples must be >= 3");

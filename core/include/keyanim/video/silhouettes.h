@@ -57,6 +57,13 @@ struct SilhouetteOptions {
   // Background subtraction: a pixel is foreground when its largest
   // per-channel absolute difference to the background exceeds this (0..255).
   int diff_threshold = 20;
+  // Fixed camera: the threshold where the background is quiet. The clip's
+  // frames teach a per-pixel noise floor first (where the video shows the
+  // background differently from the given image: a codec-smeared horizon),
+  // and a pixel is foreground when its difference exceeds
+  // max(quiet_threshold, noise floor + 3); the first look at the frames
+  // uses diff_threshold. 0: diff_threshold everywhere, no noise floor.
+  int quiet_threshold = 16;
   // Treat darker-but-same-colour pixels as cast shadows (background).
   bool suppress_shadows = false;
   // A cleaned mask smaller than this fraction of the frame is "no animal".
