@@ -33,7 +33,10 @@ void RegisterViewerCommands(CLI::App& app, Dispatcher& dispatcher) {
 #ifdef KEYANIM_HAVE_VIEWER
   auto v = std::make_shared<ViewerOptions>();
   CLI::App* view = app.add_subcommand("view", "Play a rig's animations in a window (GLFW + ImGui)");
-  view->add_option("file", v->file, "Rig file (.glb, .gltf, .fbx, .dae)")->required();
+  view->add_option("file", v->file,
+                   "Rig file (.glb, .gltf, .fbx, .dae) or a 10-parameter OUT.params.json")
+      ->required();
+  view->add_option("--rig", v->rig, "Rig for a params file (default: the rig the file records)");
   view->add_option("--animation", v->animation, "Animation to start with (default: the first)");
   view->add_option("--video", v->video, "Clip shown in the inset, synced with the animation");
   view->add_option("--silhouettes", v->silhouettes, "Folder of silhouettes/masks, synced");

@@ -28,3 +28,33 @@ add_test(NAME cli_render_side_pngs
                  --out ${KEYANIM_TEST_TMP_DIR}/render_trot)
 set_tests_properties(cli_render_side_pngs PROPERTIES
   PASS_REGULAR_EXPRESSION "rendered 24 skinned silhouettes 96x48")
+# The 10-parameter animation of `keyanim run` on the bundled sample, shot
+# headless; then the PNG must exist and be non-empty.
+set(_sample ${PROJECT_SOURCE_DIR}/assets/clips/horse_breed_gallop_plate)
+set(_run10 ${KEYANIM_TEST_TMP_DIR}/view_params_run)
+add_test(NAME cli_view_params_run
+         COMMAND ${KEYANIM_EXE} --quiet run ${_sample}/clip.mp4 --rig ${_horse}
+                 --poses ${PROJECT_SOURCE_DIR}/assets/rigs/horse_breed/gallop.gt.csv
+                 --frame-map ${_sample}/clip.json --out ${_run10})
+set_tests_properties(cli_view_params_run PROPERTIES FIXTURES_SETUP view_params)
+add_test(NAME cli_view_params_screenshot
+         COMMAND ${KEYANIM_EXE} view ${_run10}/animation.params.json
+                 --screenshot ${_run10}/params_shot.png --frame 5 --size 480x270)
+set_tests_properties(cli_view_params_screenshot PROPERTIES FIXTURES_REQUIRED view_params
+                     FIXTURES_SETUP view_params_shot)
+add_test(NAME cli_view_params_screenshot_nonempty
+         COMMAND ${CMAKE_COMMAND} -DFILE=${_run10}/params_shot.png
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/view_check.cmake)
+set_tests_properties(cli_view_params_screenshot_nonempty PROPERTIES
+                     FIXTURES_REQUIRED view_params_shot)
+add_test(NAME cli_view_params_missing_rig
+         COMMAND ${KEYANIM_EXE} view ${_run10}/animation.params.json
+                 --rig ${KEYANIM_TEST_TMP_DIR}/no_rig.glb --screenshot ${_run10}/x.png)
+set_tests_properties(cli_view_params_missing_rig PROPERTIES FIXTURES_REQUIRED view_params
+  PASS_REGULAR_EXPRESSION "^keyanim: error: [^\n]*no_rig.glb: no such file\n$")
+# The params file in a real window (panel with the ten sliders and the key
+# markers) under Xvfb, closed after 20 frames, exits 0.
+add_test(NAME cli_view_params_window_xvfb
+         COMMAND xvfb-run -a ${KEYANIM_EXE} view ${_run10}/animation.params.json --exit-after 20
+                 --size 900x600)
+set_tests_properties(cli_view_params_window_xvfb PROPERTIES FIXTURES_REQUIRED view_params)

@@ -14,9 +14,12 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "keyanim/anim/ten_parameters.h"
+#include "keyanim/base/file_util.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/rig/build_pieces.h"
 #include "keyanim/video/frame_source.h"
+#include "keyanim/video/silhouettes.h"
 #include "keyanim/viewer/gl_context.h"
 #include "scene_renderer.h"
 
@@ -55,15 +58,101 @@ Result<std::vector<Image>> ReadAllFrames(const std::string& path) {
   return frames;
 }
 
+namespace fs = std::filesystem;
+
+// A params file played as clip `clip`; `edited` starts as the file's
+// parameters and takes the panel's slider edits.
+struct TenState {
+  bool active = false;
+  int clip = -1;
+  TenParameters params;
+  TenParameterRig rig;
+  Eigen::MatrixXd edited;
+};
+
 struct Scene {
   Rig rig;
   RigPieces pieces;
   std::vector<Image> video, silhouettes;
+  TenState ten;
+  std::vector<int> key_frames;  // timeline markers
 };
+
+bool IsParamsFile(const std::string& path) {
+  const std::string suffix = ".params.json";
+  return path.size() >= suffix.size() &&
+         path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Frame `frame` of clip `clip`: the 10-parameter clip is evaluated live.
+std::vector<Transform> PoseAt(const Scene& s, int clip, int frame) {
+  if (s.ten.active && clip == s.ten.clip)
+    return EvaluateTenParameters(s.ten.rig, s.rig.skeleton, s.ten.edited.row(frame));
+  return s.rig.clips[clip].frames[frame];
+}
+
+Result<std::string> ResolveRig(const ViewerOptions& o, const TenParameters& t) {
+  if (!o.rig.empty()) return o.rig;
+  if (t.rig_path.empty()) return InvalidArgument(o.file + ": records no rig; pass --rig RIG");
+  std::error_code ec;
+  if (fs::exists(t.rig_path, ec)) return t.rig_path;
+  const fs::path beside = fs::path(o.file).parent_path() / t.rig_path;
+  if (fs::exists(beside, ec)) return beside.string();
+  return NotFound(o.file + ": its rig '" + t.rig_path + "' is not found; pass --rig RIG");
+}
+
+Status LoadTenParameters(const ViewerOptions& o, Scene& s) {
+  TenState& t = s.ten;
+  KEYANIM_ASSIGN_OR_RETURN(t.params, ReadTenParameters(o.file));
+  KEYANIM_ASSIGN_OR_RETURN(std::string rig_path, ResolveRig(o, t.params));
+  KEYANIM_ASSIGN_OR_RETURN(s.rig, ImportRig(rig_path));
+  TenParameterRigOptions to;
+  to.rig_size = s.rig.Size();
+  KEYANIM_ASSIGN_OR_RETURN(t.rig,
+                           MakeTenParameterRig(t.params, s.rig.skeleton, BaseName(rig_path), to));
+  t.edited = t.params.params;
+  // The clip only carries the timing; its poses come from PoseAt.
+  Clip c;
+  c.name = "10 parameters";
+  c.fps = t.params.fps;
+  c.has_translation.assign(s.rig.skeleton.num_joints(), false);
+  c.frames.assign(t.params.num_frames(), s.rig.skeleton.rest_local);
+  s.rig.clips.insert(s.rig.clips.begin(), c);
+  t.clip = 0;
+  t.active = true;
+  s.key_frames = t.params.key_frames;
+  return Status::Ok();
+}
+
+// A params file's run folder holds silhouettes.json (whose "source" is the
+// video) and silhouettes/: shown when --video / --silhouettes are not given.
+void RunFolderDefaults(const ViewerOptions& o, Scene& s) {
+  const fs::path dir = fs::path(o.file).parent_path();
+  std::error_code ec;
+  if (!fs::exists(dir / "silhouettes.json", ec)) return;
+  Result<Silhouettes> sil = ReadSilhouettes(dir.string());
+  if (!sil.ok()) return;
+  if (o.silhouettes.empty()) s.silhouettes = sil->images;
+  if (o.video.empty() && fs::exists(sil->source, ec)) {
+    Result<std::vector<Image>> frames = ReadAllFrames(sil->source);
+    if (frames.ok()) s.video = std::move(*frames);
+  }
+}
 
 Result<Scene> LoadScene(const ViewerOptions& o) {
   Scene s;
-  KEYANIM_ASSIGN_OR_RETURN(s.rig, ImportRig(o.file));
+  if (IsParamsFile(o.file)) {
+    KEYANIM_RETURN_IF_ERROR(LoadTenParameters(o, s));
+    RunFolderDefaults(o, s);
+  } else {
+    KEYANIM_ASSIGN_OR_RETURN(s.rig, ImportRig(o.file));
+    std::error_code ec;
+    const fs::path keys = fs::path(o.file).parent_path() / "keys.json";
+    if (fs::exists(keys, ec)) {
+      Result<std::vector<int>> k = ReadKeyFramesJson(keys.string());
+      if (k.ok()) s.key_frames = *k;
+    }
+  }
   if (s.rig.clips.empty()) {
     // A rig without animations still shows its rest pose.
     Clip rest;
@@ -104,8 +193,62 @@ Image ReadFramebuffer(int w, int h) {
   return im;
 }
 
-Status HeadlessScreenshot(const ViewerOptions& o, Scene& s, const Clip& clip, DisplayMode mode,
-                          int w, int h) {
+void UploadTexture(GLuint tex, const Image& im) {
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const GLenum fmt = im.channels == 1 ? GL_RED : im.channels == 3 ? GL_BGR : GL_BGRA;
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, im.width, im.height, 0, fmt, GL_UNSIGNED_BYTE,
+               im.data.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  if (im.channels == 1) {
+    const GLint swizzle[] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+  }
+}
+
+// Copies `im` (top-down rows) into the bound draw framebuffer's rectangle
+// whose top-left corner is (x, y) from the top, scaled to iw x ih: a blit
+// needs no shader, and swapping the destination rows flips it upright.
+void BlitInset(const Image& im, int x, int y, int iw, int ih, int fb_h) {
+  Image rgb = im;
+  if (im.channels == 1) {  // a blit reads only red from a one-channel texture
+    rgb = Image::Zeros(im.width, im.height, 3);
+    for (int r = 0; r < im.height; ++r)
+      for (int c = 0; c < im.width; ++c)
+        for (int k = 0; k < 3; ++k) rgb.at(c, r, k) = im.at(c, r, 0);
+  }
+  GLuint tex = 0, read = 0;
+  glGenTextures(1, &tex);
+  UploadTexture(tex, rgb);
+  GLint draw = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  glGenFramebuffers(1, &read);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+  glBlitFramebuffer(0, 0, rgb.width, rgb.height, x, fb_h - y, x + iw, fb_h - y - ih,
+                    GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(draw));
+  glDeleteFramebuffers(1, &read);
+  glDeleteTextures(1, &tex);
+}
+
+// The video and silhouette insets of a screenshot: stacked at the top left,
+// a quarter of the width each.
+void DrawInsets(const Scene& s, int frame, int w, int h) {
+  int y = 8;
+  for (const std::vector<Image>* frames : {&s.video, &s.silhouettes}) {
+    if (frames->empty()) continue;
+    const Image& im = (*frames)[std::min<size_t>(frame, frames->size() - 1)];
+    const int iw = w / 4, ih = iw * im.height / std::max(im.width, 1);
+    BlitInset(im, 8, y, iw, ih, h);
+    y += ih + 4;
+  }
+}
+
+Status HeadlessScreenshot(const ViewerOptions& o, Scene& s, int clip_index, DisplayMode mode, int w,
+                          int h) {
+  const Clip& clip = s.rig.clips[clip_index];
   KEYANIM_ASSIGN_OR_RETURN(auto context, CreateHeadlessGlContext());
   GLuint fbo = 0, rb[2] = {0, 0};
   glGenFramebuffers(1, &fbo);
@@ -122,7 +265,9 @@ Status HeadlessScreenshot(const ViewerOptions& o, Scene& s, const Clip& clip, Di
     gl::SceneRenderer scene;
     KEYANIM_RETURN_IF_ERROR(scene.Init(s.rig, s.pieces));
     const int f = std::clamp(o.frame, 0, clip.num_frames() - 1);
-    scene.Draw(clip.frames[f], gl::OrbitCamera::Side(s.rig, w, h), mode, w, h, true);
+    scene.Draw(PoseAt(s, clip_index, f), gl::OrbitCamera::Side(s.rig, w, h), mode, w, h, true);
+    DrawInsets(s, f, w, h);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
     im = ReadFramebuffer(w, h);
   }
   glDeleteFramebuffers(1, &fbo);
@@ -142,18 +287,54 @@ int FrameAt(const Clip& clip, double t) {
   return std::clamp(static_cast<int>(std::floor(t * clip.fps + 1e-6)), 0, clip.num_frames() - 1);
 }
 
-void UploadTexture(GLuint tex, const Image& im) {
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const GLenum fmt = im.channels == 1 ? GL_RED : im.channels == 3 ? GL_BGR : GL_BGRA;
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, im.width, im.height, 0, fmt, GL_UNSIGNED_BYTE,
-               im.data.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (im.channels == 1) {
-    const GLint swizzle[] = {GL_RED, GL_RED, GL_RED, GL_ONE};
-    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+// A marker under the timeline slider at each key frame. The positions follow
+// Dear ImGui 1.86's SliderBehaviorT: 2 px padding, an integer grab of
+// max(width / frames, GrabMinSize), its centre spanning the rest.
+void KeyMarkers(const std::vector<int>& keys, int frames, float width) {
+  if (keys.empty() || frames < 2) return;
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  const float pad = 2.0f, slider = width - 2 * pad;
+  const float grab = std::max(slider / frames, ImGui::GetStyle().GrabMinSize);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (int k : keys) {
+    if (k < 0 || k >= frames) continue;
+    const float x = lo.x + pad + grab / 2 + (slider - grab) * k / (frames - 1);
+    draw->AddTriangleFilled(ImVec2(x, hi.y - 6), ImVec2(x - 4, hi.y + 2), ImVec2(x + 4, hi.y + 2),
+                            IM_COL32(255, 170, 40, 255));
   }
+}
+
+// The study's ten parameters of the current frame as sliders; an edit
+// changes that frame's parameters (in memory) and pauses, so the rig moves
+// at once and stays where it was put. "reset" restores the file's values.
+void TenParameterSliders(Scene& s, PlayState& p, int frame) {
+  TenState& t = s.ten;
+  if (!t.active || p.clip != t.clip) return;
+  if (!ImGui::CollapsingHeader("10 parameters", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextDisabled("edits frame %d (the file is not changed)", frame);
+  const char* names[6] = {"pelvis tx", "pelvis ty", "pelvis tz",
+                          "pelvis rx", "pelvis ry", "pelvis rz"};
+  const Eigen::MatrixXd& file = t.params.params;
+  for (int c = 0; c < t.edited.cols(); ++c) {
+    float lo = -180, hi = 180;
+    if (c < 3) {
+      lo = static_cast<float>(file(frame, c) - s.rig.Size());
+      hi = static_cast<float>(file(frame, c) + s.rig.Size());
+    } else if (c >= 6) {
+      lo = static_cast<float>(std::min(-0.5, file.col(c).minCoeff() - 0.1));
+      hi = static_cast<float>(std::max(1.5, file.col(c).maxCoeff() + 0.1));
+    }
+    const std::string label =
+        c < 6 ? names[c] : "w key " + std::to_string(t.params.key_frames[c - 6]);
+    float v = static_cast<float>(t.edited(frame, c));
+    if (ImGui::SliderFloat(label.c_str(), &v, lo, hi, "%.3f")) {
+      t.edited(frame, c) = v;
+      p.playing = false;
+    }
+  }
+  if (ImGui::Button("reset frame")) t.edited.row(frame) = file.row(frame);
+  ImGui::SameLine();
+  if (ImGui::Button("reset all")) t.edited = file;
 }
 
 void Panel(Scene& s, PlayState& p, int w, int h, GLuint tex[2]) {
@@ -179,8 +360,19 @@ void Panel(Scene& s, PlayState& p, int w, int h, GLuint tex[2]) {
   if (ImGui::SliderFloat("speed", &speed, 0.05f, 4.0f, "%.2fx")) p.speed = speed;
   int frame = FrameAt(clip, p.time_s);
   // The timeline: scrubbing sets the time to the frame's start.
+  const float timeline_w = ImGui::CalcItemWidth();
   if (ImGui::SliderInt("frame", &frame, 0, clip.num_frames() - 1))
     p.time_s = frame / clip.fps, p.playing = false;
+  KeyMarkers(s.key_frames, clip.num_frames(), timeline_w);
+  if (!s.key_frames.empty()) {
+    ImGui::TextUnformatted("keys:");
+    for (int k : s.key_frames) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton(std::to_string(k).c_str()) && k < clip.num_frames())
+        p.time_s = k / clip.fps, p.playing = false, frame = k;
+    }
+  }
+  TenParameterSliders(s, p, frame);
   if (ImGui::Button("side view")) p.camera = gl::OrbitCamera::Side(s.rig, w, h);
   ImGui::SameLine();
   ImGui::TextDisabled("space play, arrows step, F frame");
@@ -274,8 +466,8 @@ Status RunWindow(const ViewerOptions& o, Scene& s, int clip_index, DisplayMode m
         if (o.screenshot.empty()) Panel(s, p, fw, fh, tex);
         ImGui::Render();
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        scene.Draw(clip.frames[FrameAt(clip, p.time_s)], p.camera, static_cast<DisplayMode>(p.mode),
-                   fw, fh, p.grid);
+        scene.Draw(PoseAt(s, p.clip, FrameAt(clip, p.time_s)), p.camera,
+                   static_cast<DisplayMode>(p.mode), fw, fh, p.grid);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!o.screenshot.empty()) {
           status = WriteImage(o.screenshot, ReadFramebuffer(fw, fh));
@@ -305,7 +497,7 @@ Status RunViewer(const ViewerOptions& o) {
   const int clip = ClipIndex(s.rig, o.animation);
   if (clip < 0) return NotFound(o.file + ": no animation '" + o.animation + "'");
   if (!o.screenshot.empty() && !o.screenshot_window)
-    return HeadlessScreenshot(o, s, s.rig.clips[clip], mode, w, h);
+    return HeadlessScreenshot(o, s, clip, mode, w, h);
   return RunWindow(o, s, clip, mode, w, h);
 }
 

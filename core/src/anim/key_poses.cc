@@ -30,6 +30,12 @@ Result<KeyPoses> KeyPosesFromClip(const Clip& clip, const std::vector<int>& keys
 Result<KeyPoses> ReadKeyPosesJson(const std::string& path, const Skeleton& skeleton,
                                   const std::string& rig_name, const std::vector<int>& keys) {
   KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  return KeyPosesFromJsonText(text, path, skeleton, rig_name, keys);
+}
+
+Result<KeyPoses> KeyPosesFromJsonText(const std::string& text, const std::string& path,
+                                      const Skeleton& skeleton, const std::string& rig_name,
+                                      const std::vector<int>& keys) {
   const std::string name = BaseName(path);
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object() || j.value("format", "") != "keyanim.key_poses")

@@ -39,6 +39,11 @@ Result<KeyPoses> KeyPosesFromClip(const Clip& clip, const std::vector<int>& keys
 // The keys given on the command line must each have an entry.
 Result<KeyPoses> ReadKeyPosesJson(const std::string& path, const Skeleton& skeleton,
                                   const std::string& rig_name, const std::vector<int>& keys);
+// The same from the JSON text itself (e.g. embedded in a params file);
+// `path` names the source in messages.
+Result<KeyPoses> KeyPosesFromJsonText(const std::string& text, const std::string& path,
+                                      const Skeleton& skeleton, const std::string& rig_name,
+                                      const std::vector<int>& keys);
 std::string KeyPosesToJson(const KeyPoses& poses, const Skeleton& skeleton);
 
 // A predicted animation: for video frames 0..n-1.

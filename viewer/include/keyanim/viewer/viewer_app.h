@@ -1,26 +1,22 @@
 // `keyanim view`: the GLFW + Dear ImGui viewer, and its headless screenshot mode.
 #pragma once
 
-#include <Eigen/Core>
-#include <functional>
 #include <string>
-#include <vector>
 
 #include "keyanim/base/status.h"
-#include "keyanim/base/transform.h"
 
 namespace keyanim {
 
-struct Rig;
-
-// The study's 10-parameter rig (fig. 5.13): a pose from the pelvis's 6 DOF
-// (x, y, z in rig units, model space; XYZ Euler degrees) and 4 key weights,
-// evaluated through core's key model. Local transforms, one per joint.
-using TenParameterPose = std::function<std::vector<Transform>(
-    const Eigen::Matrix<double, 1, 6>& pelvis, const Eigen::Vector4d& weights)>;
-
 struct ViewerOptions {
-  std::string file;              // a rig (.glb/.gltf/.fbx/.dae) with its animations
+  // A rig (.glb/.gltf/.fbx/.dae) with its animations, or a 10-parameter
+  // animation OUT.params.json of `keyanim predict` / `keyanim run`
+  // (anim/ten_parameters.h), evaluated live on `rig`: the panel's sliders
+  // edit the current frame's ten parameters (the file is never written).
+  // For a params file, the video and the silhouettes default to the run
+  // folder's: silhouettes.json's "source" and DIR/silhouettes/.
+  std::string file;
+  std::string rig;               // the rig for a params file (default: the file's "rig", as
+                                 // given or relative to the params file's folder)
   std::string animation;         // initial animation (default: the first)
   std::string video;             // optional clip shown in the inset, frame-synced
   std::string silhouettes;       // optional folder of silhouette/mask images, frame-synced
@@ -34,7 +30,11 @@ struct ViewerOptions {
   int exit_after_frames = 0;  // > 0: close the window after that many frames (tests)
 };
 
-// Errors (one line): the file is missing or not a rig, no display / no GL 3.3,
+// Key-frame markers on the timeline: the params file's key frames, else
+// keys.json ("keyanim.keys") in the file's folder.
+//
+// Errors (one line): the file is missing or not a rig (or not a params file,
+// or its rig is not found: pass --rig), no display / no GL 3.3,
 // an unreadable video or silhouette folder, a bad size or mode.
 Status RunViewer(const ViewerOptions& options);
 

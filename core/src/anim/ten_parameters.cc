@@ -1,0 +1,106 @@
+#include "keyanim/anim/ten_parameters.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "keyanim/base/file_util.h"
+
+namespace keyanim {
+
+Status TenParameters::Validate() const {
+  const std::string name = BaseName(source_path);
+  if (!(fps > 0)) return InvalidArgument(name + ": fps must be positive");
+  if (params.rows() < 1) return InvalidArgument(name + ": no frames");
+  if (params.cols() != 6 + num_keys())
+    return InvalidArgument(name + ": params rows have " + std::to_string(params.cols()) +
+                           " numbers, expected 6 + " + std::to_string(num_keys()) + " keys");
+  if (!params.allFinite()) return InvalidArgument(name + ": params are not finite");
+  return Status::Ok();
+}
+
+Result<TenParameters> ReadTenParameters(const std::string& path) {
+  KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  const std::string name = BaseName(path);
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("format", "") != "keyanim.params")
+    return DataLoss(name + ": not a keyanim.params JSON file");
+  TenParameters t;
+  t.source_path = path;
+  try {
+    if (j.at("version").get<int>() != 1)
+      return DataLoss(name + ": unsupported keyanim.params version");
+    t.rig_path = j.value("rig", "");
+    KEYANIM_ASSIGN_OR_RETURN(t.blend, ParseBlendSpace(j.at("blend").get<std::string>()));
+    t.fps = j.at("fps").get<double>();
+    t.pelvis_joint = j.at("pelvis_joint").get<std::string>();
+    t.key_frames = j.at("key_frames").get<std::vector<int>>();
+    const auto& rows = j.at("params");
+    const int cols = 6 + t.num_keys();
+    t.params.resize(static_cast<int>(rows.size()), cols);
+    for (size_t f = 0; f < rows.size(); ++f) {
+      if (static_cast<int>(rows[f].size()) != cols)
+        return DataLoss(name + ": params[" + std::to_string(f) + "] has " +
+                        std::to_string(rows[f].size()) + " numbers, expected " +
+                        std::to_string(cols));
+      for (int c = 0; c < cols; ++c) t.params(f, c) = rows[f][c].get<double>();
+    }
+    t.key_poses_json = j.at("key_poses").dump();
+  } catch (const nlohmann::json::exception& e) {
+    return DataLoss(name + ": malformed params file: " + e.what());
+  }
+  KEYANIM_RETURN_IF_ERROR(t.Validate());
+  return t;
+}
+
+Result<std::vector<int>> ReadKeyFramesJson(const std::string& path) {
+  KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("format", "") != "keyanim.keys")
+    return DataLoss(BaseName(path) + ": not a keyanim.keys JSON file");
+  try {
+    return j.at("keys").get<std::vector<int>>();
+  } catch (const nlohmann::json::exception& e) {
+    return DataLoss(BaseName(path) + ": malformed keys: " + e.what());
+  }
+}
+
+Result<TenParameterRig> MakeTenParameterRig(const TenParameters& params, const Skeleton& skeleton,
+                                            const std::string& rig_name,
+                                            const TenParameterRigOptions& options) {
+  const std::string name = BaseName(params.source_path);
+  const int pelvis = skeleton.Find(params.pelvis_joint);
+  if (pelvis < 0)
+    return InvalidArgument(name + ": pelvis joint '" + params.pelvis_joint + "' is not in " +
+                           rig_name);
+  TenParameterRig out;
+  KEYANIM_ASSIGN_OR_RETURN(out.keys, KeyPosesFromJsonText(params.key_poses_json, params.source_path,
+                                                          skeleton, rig_name, params.key_frames));
+  // Same layout options as PredictFromWeights, so the vectors are predict's.
+  PoseLayoutOptions lo;
+  lo.blend = params.blend;
+  lo.size = options.rig_size;
+  KEYANIM_ASSIGN_OR_RETURN(out.layout, MakePoseLayout(skeleton, pelvis, out.keys.poses, lo));
+  out.key_vectors.resize(out.keys.num_keys(), out.layout.size());
+  for (int k = 0; k < out.keys.num_keys(); ++k)
+    out.key_vectors.row(k) = EncodePose(out.layout, skeleton, out.keys.poses[k]);
+  return out;
+}
+
+std::vector<Transform> EvaluateTenParameters(const TenParameterRig& rig, const Skeleton& skeleton,
+                                             const Eigen::RowVectorXd& row) {
+  const int nc = static_cast<int>(rig.key_vectors.rows());
+  Eigen::RowVectorXd y = row.segment(6, nc) * rig.key_vectors;
+  // The pelvis block of a pose vector is its model-space pose relative to
+  // rest; writing the 6 parameters there (instead of the blended block) lets
+  // DecodePose solve the pelvis's local transform under its parent chain.
+  const int p = rig.layout.pelvis;
+  const Eigen::Matrix4d rest = skeleton.RestModelMatrices()[p];
+  const Transform rest_model = Transform::FromMatrix(rest);
+  y.head<3>() = row.head<3>() - rest.topRightCorner<3, 1>().transpose();
+  const Eigen::Quaterniond r = FromEulerXyzDeg(row.segment<3>(3).transpose());
+  y.segment(3, rig.layout.rotation_width()) =
+      EncodeRotation(rig.layout.blend, rest_model.rotation.conjugate() * r).transpose();
+  return DecodePose(rig.layout, skeleton, y);
+}
+
+}  // namespace keyanim

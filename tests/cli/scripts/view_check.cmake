@@ -1,0 +1,10 @@
+# -DFILE: fails unless FILE exists and is a non-empty PNG (signature checked).
+if(NOT EXISTS ${FILE})
+  message(FATAL_ERROR "${FILE}: not written")
+endif()
+file(SIZE ${FILE} size)
+file(READ ${FILE} sig LIMIT 8 HEX)
+if(size LESS 1000 OR NOT sig STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "${FILE}: not a non-empty PNG (${size} bytes, signature ${sig})")
+endif()
+message(STATUS "${FILE}: PNG, ${size} bytes")
