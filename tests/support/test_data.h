@@ -25,10 +25,19 @@ inline std::string DataPath(const std::string& relative) { return DataDir() + "/
 
 inline std::string AssetsDir() { return KEYANIM_TEST_ASSETS_DIR; }
 
-// A fresh empty folder under the build tree for one test's outputs.
+// A fresh empty folder under the build tree for one test's outputs. It lives
+// under a folder named after the running test, because ctest runs each test
+// as its own process in parallel and two tests of one fixture must not wipe
+// each other's files.
 inline std::string TempDir(const std::string& name) {
   namespace fs = std::filesystem;
-  fs::path p = fs::path(KEYANIM_TEST_TMP_DIR) / name;
+  std::string test = "no_test";
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    test = std::string(info->test_suite_name()) + "." + info->name();
+    for (char& c : test)
+      if (c == '/' || c == ' ') c = '_';
+  }
+  fs::path p = fs::path(KEYANIM_TEST_TMP_DIR) / test / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
