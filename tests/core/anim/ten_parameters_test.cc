@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +114,10 @@ TEST_F(TenParametersTest, FileParametersReproducePredictsBakedGlb) {
       worst_t = std::max(worst_t, (got[j].translation - b.translation).norm() / rig_.Size());
     }
   }
+  std::printf(
+      "10-parameter evaluation vs animation.glb over %d frames: max rotation %.3g rad, "
+      "max translation %.3g of the rig size\n",
+      params_.num_frames(), worst_rot, worst_t);
   // glb stores float32: about 1e-7 of unit quaternions and of the rig size.
   EXPECT_LT(worst_rot, 1e-6);
   EXPECT_LT(worst_t, 1e-6);
