@@ -10,6 +10,7 @@ Status SplineKeyOptions::Validate() const {
   if (num_curves < 1) return InvalidArgument("spline keys: num_curves must be >= 1");
   if (!(velocity_weight >= 0.0))
     return InvalidArgument("spline keys: velocity_weight must be >= 0");
+  if (max_refine_passes < 0) return InvalidArgument("spline keys: max_refine_passes must be >= 0");
   return Status::Ok();
 }
 
@@ -58,6 +59,36 @@ double SplineError(const Eigen::MatrixXd& x, const Eigen::MatrixXd& v, const std
   return err;
 }
 
+// Local refinement of the greedy choice: the greedy step never revisits a
+// control point, and on short clips an early one often sits a frame off the
+// extremum once later points are in. Each pass tries, for every control
+// point in order, the free neighbour frames t - 1 then t + 1 and keeps the
+// first that lowers the spline error. A neighbour move never changes the
+// order, so `ctrl` stays sorted; the error falls strictly, so it ends.
+double RefineByNeighbours(const Eigen::MatrixXd& x, const Eigen::MatrixXd& v, double wv,
+                          int max_passes, std::vector<int>* ctrl) {
+  const int n = static_cast<int>(x.rows());
+  double cur = SplineError(x, v, *ctrl, wv);
+  for (int pass = 0; pass < max_passes; ++pass) {
+    bool moved = false;
+    for (size_t i = 0; i < ctrl->size(); ++i) {
+      for (int d : {-1, 1}) {
+        const int f = (*ctrl)[i] + d;
+        if (f < 0 || f >= n || std::binary_search(ctrl->begin(), ctrl->end(), f)) continue;
+        std::vector<int> trial = *ctrl;
+        trial[i] = f;
+        const double e = SplineError(x, v, trial, wv);
+        if (e < cur - 1e-12 * std::max(1.0, cur)) {
+          cur = e, *ctrl = trial, moved = true;
+          break;
+        }
+      }
+    }
+    if (!moved) break;
+  }
+  return cur;
+}
+
 }  // namespace
 
 Result<SplineKeyResult> SelectKeysBySpline(const Eigen::MatrixXd& trajectories, int num_keys,
@@ -88,6 +119,8 @@ Result<SplineKeyResult> SelectKeysBySpline(const Eigen::MatrixXd& trajectories, 
     out.selection_order.push_back(best_f);
     out.error_after_step.push_back(best);
   }
+  out.error_before_refinement = out.error_after_step.back();
+  out.error = RefineByNeighbours(x, v, options.velocity_weight, options.max_refine_passes, &ctrl);
   out.keys = ctrl;
   return out;
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "keyanim/keys/cluster.h"
 #include "keyanim/keys/kmeans.h"
 
@@ -33,6 +35,33 @@ TEST(SplineKeys, ErrorFallsWithEachKeyAndVanishesWithAllFrames) {
   EXPECT_EQ(r->keys, all);
   EXPECT_EQ(SelectKeysBySpline(x, 16, {}).status().code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(SelectKeysBySpline(x, 0, {}).status().code(), StatusCode::kInvalidArgument);
+}
+
+// Refinement only moves control points to neighbour frames that lower the
+// spline error: with no passes the keys are the greedy's, and the refined
+// error never exceeds the greedy's.
+TEST(SplineKeys, RefinementNeverRaisesTheErrorAndZeroPassesIsTheGreedy) {
+  Eigen::MatrixXd x(24, 6);
+  for (int t = 0; t < 24; ++t)
+    for (int c = 0; c < 6; ++c)
+      x(t, c) = std::sin(2 * M_PI * (c + 1) * t / 24.0 + 0.3 * c) / (c + 1);
+  for (int nc = 1; nc <= 6; ++nc) {
+    SplineKeyOptions plain;
+    plain.max_refine_passes = 0;
+    auto g = SelectKeysBySpline(x, nc, plain);
+    auto r = SelectKeysBySpline(x, nc, {});
+    ASSERT_TRUE(g.ok() && r.ok());
+    std::vector<int> order = g->selection_order;
+    std::sort(order.begin(), order.end());
+    EXPECT_EQ(g->keys, order);
+    EXPECT_DOUBLE_EQ(g->error, g->error_before_refinement);
+    EXPECT_EQ(r->selection_order, g->selection_order);
+    EXPECT_LE(r->error, r->error_before_refinement);
+    EXPECT_DOUBLE_EQ(r->error_before_refinement, g->error);
+  }
+  SplineKeyOptions bad;
+  bad.max_refine_passes = -1;
+  EXPECT_EQ(SelectKeysBySpline(x, 2, bad).status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(KMeans, SeparatesWellSeparatedBlobsDeterministically) {

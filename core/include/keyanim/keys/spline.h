@@ -11,6 +11,17 @@
 // ordinary candidates, and the first control point alone gives a tangent line.
 // Error = Σ_frames Σ_curves (s − x)² + velocity_weight · (s′ − v)², in
 // trajectory units (per frame for velocities). Ties go to the lowest frame.
+//
+// Curves: the 6 leading trajectories by default (the study drew 4; on the
+// 12-frame plate gallop and the pan gallop's first cycle, 6 curves keep the
+// affine model's keys within 1.5x the optimal error for 2..6 keys, 4 curves
+// do not: they miss the extremes of components 5-6, which carry leg poses).
+// Refinement (settled here): after the greedy steps, each control point in
+// turn moves to a free neighbour frame (t - 1 first, then t + 1) when that
+// lowers the same spline error, in passes until none moves (at most
+// max_refine_passes). It moves a point a frame or two onto the curves' joint
+// extremum, which the greedy step, never revisiting a point, misses.
+// Deterministic; images only (no reference poses).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,15 +32,19 @@
 namespace keyanim {
 
 struct SplineKeyOptions {
-  int num_curves = 4;            // leading trajectories used (clamped to the columns available)
+  int num_curves = 6;            // leading trajectories used (clamped to the columns available)
   double velocity_weight = 1.0;  // >= 0
+  int max_refine_passes = 50;    // >= 0; 0 = the plain greedy fit
   Status Validate() const;
 };
 
 struct SplineKeyResult {
-  std::vector<int> keys;                 // 0-based frames, increasing
-  std::vector<int> selection_order;      // the same frames in the order they were added
-  std::vector<double> error_after_step;  // error after each added control point
+  std::vector<int> keys;                 // 0-based frames, increasing (after refinement)
+  std::vector<int> selection_order;      // the greedy's frames in the order they were added
+                                         // (before refinement)
+  std::vector<double> error_after_step;  // greedy error after each added control point
+  double error_before_refinement = 0.0;  // = error_after_step.back()
+  double error = 0.0;                    // spline error at `keys`, <= error_before_refinement
 };
 
 // `trajectories` is n x m (rows = frames). Errors: InvalidArgument for
