@@ -10,13 +10,14 @@ OUT=docs/results.md
 TMP=$(mktemp)
 trap 'rm -f "$TMP"' EXIT
 {
-  cat docs/results_intro.md
   "$KA" -q study assets/clips/horse_breed_gallop_plate --stats --max-keys 6
   "$KA" -q study "$DATA/clips/horse_breed_gallop_pan" --frames 30 --max-keys 6
   for c in horse_breed_gallop_static horse_breed_gallop_pan fox_run_pan deer_run_static wolf_run_pan feline_run_pan; do
     [ -d "$DATA/clips/$c" ] && "$KA" -q study "$DATA/clips/$c" --max-keys 4
   done
-} > "$TMP"
+} > "$TMP.body"
+cat docs/results_intro.md "$TMP.body" > "$TMP"
+rm -f "$TMP.body"
 mv "$TMP" "$OUT"
 chmod 644 "$OUT"
 echo "wrote $OUT"

@@ -17,7 +17,9 @@ struct Image {
   std::vector<uint8_t> data;  // height * width * channels bytes, row-major
 
   bool empty() const { return data.empty(); }
-  uint8_t& at(int x, int y, int c = 0) { return data[(static_cast<size_t>(y) * width + x) * channels + c]; }
+  uint8_t& at(int x, int y, int c = 0) {
+    return data[(static_cast<size_t>(y) * width + x) * channels + c];
+  }
   uint8_t at(int x, int y, int c = 0) const {
     return data[(static_cast<size_t>(y) * width + x) * channels + c];
   }
