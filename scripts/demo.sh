@@ -14,7 +14,7 @@ CLIP=assets/clips/horse_breed_gallop_plate
 rm -rf "$OUT" && mkdir -p "$OUT"
 
 echo "== 1. the rig: what keyanim reads from it"
-"$KA" rig info "$RIG" | head -8
+"$KA" rig info "$RIG" | sed -n 1,8p  # sed, not head: pipefail would see SIGPIPE
 "$KA" rig export "$RIG" --out "$OUT/rig_pieces.glb" --proxies both
 
 echo "== 2. video -> silhouettes -> PCA -> key frames; writes the pose template to pose"
@@ -26,7 +26,7 @@ echo "== 3. the animator's key poses (here: the rig's own gallop at those frames
 
 echo "== 4. how close is it to the ground truth?"
 "$KA" evaluate "$OUT/animation.glb" --truth assets/rigs/horse_breed/gallop.gt.csv \
-  --frame-map "$CLIP/clip.json" | head -5
+  --frame-map "$CLIP/clip.json" | sed -n 1,5p
 
 if "$KA" --help | grep -q "^  view"; then
   echo "== 5. a picture of the predicted gallop (headless)"
