@@ -30,6 +30,18 @@ Result<std::vector<int>> ParseKeyList(const std::string& text) {
   return keys;
 }
 
+// The key-model flags predict and run share, declared once so both stay alike.
+void AddKeyModelOptions(CLI::App* c, std::string* variant, std::string* blend, bool* fourier) {
+  c->add_option("--variant", *variant, "Key model: linear (the study's) or affine")
+      ->check(CLI::IsMember({"linear", "affine"}))
+      ->capture_default_str();
+  c->add_option("--blend", *blend, "Rotation blending: euler, quaternion or logmap")
+      ->check(CLI::IsMember({"euler", "quaternion", "logmap"}))
+      ->capture_default_str();
+  c->add_flag("--fourier", *fourier,
+              "Key model on the Fourier-filtered trajectories (default: raw)");
+}
+
 void RegisterPredict(CLI::App& app, Dispatcher& d) {
   auto o = std::make_shared<PredictCommandOptions>();
   auto keys = std::make_shared<std::string>();
@@ -48,14 +60,7 @@ void RegisterPredict(CLI::App& app, Dispatcher& d) {
                 "clip.json: key k's pose is the animation's frame records[k].anim_frame");
   c->add_option("--rig", o->rig, "The rig to animate")->required();
   c->add_option("--out", o->out, "Output prefix")->required();
-  c->add_option("--variant", o->variant, "Key model: linear (the study's) or affine")
-      ->check(CLI::IsMember({"linear", "affine"}))
-      ->capture_default_str();
-  c->add_option("--blend", o->blend, "Rotation blending: euler, quaternion or logmap")
-      ->check(CLI::IsMember({"euler", "quaternion", "logmap"}))
-      ->capture_default_str();
-  c->add_flag("--fourier", o->fourier,
-              "Key model on the Fourier-filtered trajectories (default: raw)");
+  AddKeyModelOptions(c, &o->variant, &o->blend, &o->fourier);
   c->add_option("--bvh-order", o->bvh_order, "BVH rotation channel order: zxy or zyx")
       ->check(CLI::IsMember({"zxy", "zyx"}))
       ->capture_default_str();
@@ -113,14 +118,7 @@ void RegisterRun(CLI::App& app, Dispatcher& d) {
   c->add_option("--frame-map", o->frame_map, "clip.json frame map for --poses");
   c->add_option("--out", o->out_dir, "Output folder")->required();
   c->add_option("--count", o->num_keys, "Number of keys")->capture_default_str();
-  c->add_option("--variant", o->variant, "Key model: linear or affine")
-      ->check(CLI::IsMember({"linear", "affine"}))
-      ->capture_default_str();
-  c->add_option("--blend", o->blend, "Rotation blending: euler, quaternion or logmap")
-      ->check(CLI::IsMember({"euler", "quaternion", "logmap"}))
-      ->capture_default_str();
-  c->add_flag("--fourier", o->fourier,
-              "Key model on the Fourier-filtered trajectories (default: raw)");
+  AddKeyModelOptions(c, &o->variant, &o->blend, &o->fourier);
   c->add_option("--method", o->silhouette_method, "Segmentation: auto, color, background, pan")
       ->check(CLI::IsMember({"auto", "color", "background", "pan"}))
       ->capture_default_str();
