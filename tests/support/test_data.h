@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 namespace keyanim::testing {
 
 inline std::string DataDir() {
@@ -31,7 +33,9 @@ inline std::string AssetsDir() { return KEYANIM_TEST_ASSETS_DIR; }
 // each other's files.
 inline std::string TempDir(const std::string& name) {
   namespace fs = std::filesystem;
-  std::string test = "no_test";
+  // Outside a test (SetUpTestSuite) ctest may run several processes of the same
+  // suite at once, one per test: the pid keeps their directories apart.
+  std::string test = "suite_setup." + std::to_string(::getpid());
   if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
     test = std::string(info->test_suite_name()) + "." + info->name();
     for (char& c : test)
