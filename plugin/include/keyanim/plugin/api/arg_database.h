@@ -24,10 +24,12 @@ class ArgDatabase {
   double GetDouble(const std::string& long_name, int use = 0) const;
   std::string GetString(const std::string& long_name, int use = 0) const;
   std::vector<int> GetIntList(const std::string& long_name, int use = 0) const;
+  std::vector<std::string> GetStringList(const std::string& long_name, int use = 0) const;
 
   int NumArgs() const { return static_cast<int>(args_.size()); }
   const std::string& Arg(int i) const { return args_[i]; }
-  std::vector<int> ArgIntList(int i) const;  // an kIntList positional (all its tokens)
+  std::vector<int> ArgIntList(int i) const;             // a kIntList positional (all its tokens)
+  std::vector<std::string> ArgStringList(int i) const;  // a kStringList positional
 
   // Building (parsers only): values as text, already checked.
   void SetFlag(const std::string& long_name, std::string value);  // appends a use

@@ -16,8 +16,9 @@ enum class ArgType {
   kInt,     // 32-bit signed
   kDouble,  // finite
   kString,
-  kIntList,  // comma- or space-separated ints on one value ("3,17,40,52"); as a
-             // positional argument: every remaining token
+  kIntList,     // comma- or space-separated ints on one value ("3,17,40,52"); as a
+                // positional argument: every remaining token
+  kStringList,  // the same for strings ("exact,own")
 };
 
 struct FlagSpec {
