@@ -10,7 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
   chromium  # headless test of keyanim report (tests/cli/cycles.cmake)
-  blender  # headless test of the Blender add-on (tests/cli/blender.cmake)
+  blender python3-numpy  # headless test of the Blender add-on (its glTF importer needs numpy)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
