@@ -117,6 +117,12 @@ std::string ParamsJson(const Prediction& p, const KeyPoses& keys, const Rig& rig
 
 }  // namespace
 
+std::string PredictionParamsJson(const Prediction& prediction, const KeyPoses& keys,
+                                 const Rig& rig, const PredictCommandOptions& options,
+                                 double condition) {
+  return ParamsJson(prediction, keys, rig, options, condition);
+}
+
 Result<PredictionOutputs> BuildPrediction(const Rig& rig, const Eigen::MatrixXd& projections,
                                           const KeyPoses& keys, const std::string& variant,
                                           const std::string& blend, double fps) {

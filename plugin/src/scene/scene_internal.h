@@ -1,0 +1,56 @@
+// Pieces shared by the scene commands (not a public API).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "keyanim/plugin/api/command.h"
+#include "keyanim/plugin/api/host.h"
+#include "keyanim/plugin/api/registry.h"
+#include "keyanim/plugin/scene/key_model_node.h"
+
+namespace keyanim::plugin::scene {
+
+// The scene's keyModel1, or FailedPrecondition "no keyModel node: run
+// kaSilhouettes first" (or "... is not a keyModel node").
+Result<KeyModelNode*> FindKeyModel(Host& host);
+// The rig, or FailedPrecondition "no rig: run kaLoadRig first".
+Result<const Rig*> RequireRig(const Host& host);
+// The rig's file name, for messages.
+std::string RigName(const Rig& rig);
+// Key poses on `rig` for `node`'s keys match its skeleton by name and count.
+Status CheckSameSkeleton(const KeyPoseSet& poses, const Rig& rig);
+
+// The registration of each scene command file (register.cc calls them).
+Status RegisterRigCommands(Registry& registry);    // kaLoadRig, kaCurrentTime
+Status RegisterModelCommands(Registry& registry);  // kaSilhouettes, kaAnalyze, kaSelectKeys
+Status RegisterPoseCommands(Registry& registry);   // kaKeyPose, kaPredict
+Status RegisterBakeCommands(Registry& registry);   // kaBake, kaExport, kaEvaluate
+
+// A FlagSpec without aggregate initialisation (-Wmissing-field-initializers).
+inline FlagSpec MakeFlag(const std::string& short_name, const std::string& long_name, ArgType type,
+                         const std::string& help, const std::string& default_value = "",
+                         std::vector<std::string> choices = {}) {
+  FlagSpec f;
+  f.short_name = short_name;
+  f.long_name = long_name;
+  f.type = type;
+  f.help = help;
+  f.default_value = default_value;
+  f.choices = std::move(choices);
+  return f;
+}
+
+// A scene command's registry entry (argv_subcommand false: exec / script /
+// console only).
+template <typename T>
+CommandEntry SceneEntry(const char* name, SyntaxCreator syntax) {
+  CommandEntry e;
+  e.name = name;
+  e.create = []() -> std::unique_ptr<Command> { return std::make_unique<T>(); };
+  e.syntax = syntax;
+  return e;
+}
+
+}  // namespace keyanim::plugin::scene
