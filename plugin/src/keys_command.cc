@@ -1,3 +1,5 @@
+#include <fmt/printf.h>
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -60,34 +62,34 @@ json ScoresJson(const std::vector<CombinationScore>& v) {
   return a;
 }
 
-void PrintRanked(const char* title, const std::vector<CombinationScore>& v) {
-  std::printf("\n%s\n%-24s %16s %16s\n", title, "keys (0-based)", "condition", "error");
+void PrintRanked(std::string* text, const char* title, const std::vector<CombinationScore>& v) {
+  *text += fmt::sprintf("\n%s\n%-24s %16s %16s\n", title, "keys (0-based)", "condition", "error");
   for (const auto& s : v)
-    std::printf("%-24s %16.6f %16.6f\n", FormatKeys(s.keys).c_str(), s.condition, s.error);
+    *text += fmt::sprintf("%-24s %16.6f %16.6f\n", FormatKeys(s.keys), s.condition, s.error);
 }
 
 // Fig. 4.7 for key counts 1..max_count, then tables 4.1-4.4 for --count.
 Result<json> Stats(const KeysCommandOptions& o, const Eigen::MatrixXd& p,
-                   const Eigen::MatrixXd& ref, const KeyModelOptions& km) {
+                   const Eigen::MatrixXd& ref, const KeyModelOptions& km, std::string* text) {
   ExhaustiveSearchOptions eo;
   eo.model = km;
   json rows = json::array();
   if (!o.json)
-    std::printf("\n%-8s %14s %14s %14s %14s %12s %9s\n", "nb keys", "min", "max", "std dev", "mean",
-                "combinations", "singular");
+    *text += fmt::sprintf("\n%-8s %14s %14s %14s %14s %12s %9s\n", "nb keys", "min", "max",
+                          "std dev", "mean", "combinations", "singular");
   const int top = std::min<int>(o.max_count, static_cast<int>(p.rows()));
   for (int k = 1; k <= top; ++k) {
     auto r = SearchAllCombinations(p, ref, k, eo);
     if (!r.ok()) {
-      if (!o.json) std::printf("%-8d skipped: %s\n", k, r.status().message().c_str());
+      if (!o.json) *text += fmt::sprintf("%-8d skipped: %s\n", k, r.status().message());
       rows.push_back({{"num_keys", k}, {"skipped", r.status().message()}});
       continue;
     }
     const KeyCountStats& s = r->stats;
     if (!o.json)
-      std::printf("%-8d %14.6f %14.6f %14.6f %14.6f %12lld %9lld\n", k, s.min, s.max, s.stddev,
-                  s.mean, static_cast<long long>(s.combinations),
-                  static_cast<long long>(s.singular));
+      *text += fmt::sprintf("%-8d %14.6f %14.6f %14.6f %14.6f %12lld %9lld\n", k, s.min, s.max,
+                            s.stddev, s.mean, static_cast<long long>(s.combinations),
+                            static_cast<long long>(s.singular));
     rows.push_back({{"num_keys", k},
                     {"min", s.min},
                     {"max", s.max},
@@ -98,10 +100,10 @@ Result<json> Stats(const KeysCommandOptions& o, const Eigen::MatrixXd& p,
   }
   KEYANIM_ASSIGN_OR_RETURN(ExhaustiveSearchResult r, SearchAllCombinations(p, ref, o.count, eo));
   if (!o.json) {
-    PrintRanked("least error (table 4.1)", r.best_by_error);
-    PrintRanked("best conditioned (table 4.2)", r.best_by_condition);
-    PrintRanked("largest error (table 4.3)", r.worst_by_error);
-    PrintRanked("worst conditioned (table 4.4)", r.worst_by_condition);
+    PrintRanked(text, "least error (table 4.1)", r.best_by_error);
+    PrintRanked(text, "best conditioned (table 4.2)", r.best_by_condition);
+    PrintRanked(text, "largest error (table 4.3)", r.worst_by_error);
+    PrintRanked(text, "worst conditioned (table 4.4)", r.worst_by_condition);
   }
   return json{{"per_key_count", rows},
               {"best_by_error", ScoresJson(r.best_by_error)},
@@ -112,7 +114,7 @@ Result<json> Stats(const KeysCommandOptions& o, const Eigen::MatrixXd& p,
 
 }  // namespace
 
-Status RunKeysCommand(const KeysCommandOptions& o) {
+Result<std::string> KeysCommandText(const KeysCommandOptions& o) {
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, LoadAnalysisModel(o.model));
   KEYANIM_ASSIGN_OR_RETURN(KeyModelVariant variant, ParseKeyModelVariant(o.variant));
   if (o.trajectories != "raw" && o.trajectories != "filtered")
@@ -154,20 +156,28 @@ Status RunKeysCommand(const KeysCommandOptions& o) {
     out["error"] = err;
     out["mean_abs_error"] = err / static_cast<double>(ref.size());
   }
+  std::string text;
   if (!o.json) {
-    std::printf("keys (0-based frames): ");
-    for (size_t i = 0; i < c.keys.size(); ++i) std::printf("%s%d", i ? " " : "", c.keys[i]);
-    std::printf("\ncriterion %s, %s model, %s trajectories: condition number %.6f\n",
-                o.criterion.c_str(), o.variant.c_str(), o.trajectories.c_str(), c.condition);
+    text += "keys (0-based frames):";
+    for (int k : c.keys) text += " " + std::to_string(k);
+    text += fmt::sprintf("\ncriterion %s, %s model, %s trajectories: condition number %.6f\n",
+                         o.criterion, o.variant, o.trajectories, c.condition);
     if (ref.size())
-      std::printf("error vs reference: %.6f (sum |Y - Yref|), mean abs %.6f\n",
-                  out["error"].get<double>(), out["mean_abs_error"].get<double>());
+      text += fmt::sprintf("error vs reference: %.6f (sum |Y - Yref|), mean abs %.6f\n",
+                           out["error"].get<double>(), out["mean_abs_error"].get<double>());
   }
   if (o.stats) {
-    KEYANIM_ASSIGN_OR_RETURN(json stats, Stats(o, p, ref, km));
+    KEYANIM_ASSIGN_OR_RETURN(json stats, Stats(o, p, ref, km, &text));
     out["stats"] = stats;
   }
-  if (o.json) std::printf("%s\n", out.dump(1).c_str());
+  if (o.json) text += out.dump(1) + "\n";
+  return text;
+}
+
+Status RunKeysCommand(const KeysCommandOptions& o) {
+  KEYANIM_ASSIGN_OR_RETURN(const std::string text, KeysCommandText(o));
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  std::fflush(stdout);
   return Status::Ok();
 }
 

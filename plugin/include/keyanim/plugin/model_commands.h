@@ -30,7 +30,12 @@ struct KeysCommandOptions {
   bool json = false;
   bool quiet = false;
 };
-// Prints the keys (0-based frames) to stdout, as text or JSON.
+// The keys (0-based frames) as text or JSON, with the --stats tables: what
+// `keyanim keys` prints. Errors (one line, naming the model or reference
+// file): unreadable files, --count outside [1, frames], a criterion that
+// needs --reference without it, a singular key model.
+Result<std::string> KeysCommandText(const KeysCommandOptions& options);
+// Prints KeysCommandText() on stdout.
 Status RunKeysCommand(const KeysCommandOptions& options);
 
 }  // namespace keyanim
