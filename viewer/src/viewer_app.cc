@@ -1,5 +1,7 @@
 // `keyanim view`: a GLFW window (GL 3.3 core through glad), Dear ImGui
-// controls, and the same scene drawn headless (EGL) for --screenshot.
+// controls and command console, and the same scene drawn headless (EGL) for
+// --screenshot. The viewer is a host of the plugin API (viewer_host.h): its
+// scene is a SceneHost that the console's commands change.
 #include "keyanim/viewer/viewer_app.h"
 
 #include <glad/gl.h>
@@ -10,10 +12,11 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
+#include "frame_image.h"
 #include "keyanim/anim/ten_parameters.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/exporter/rig_import.h"
@@ -22,11 +25,18 @@
 #include "keyanim/video/silhouettes.h"
 #include "keyanim/viewer/gl_context.h"
 #include "scene_renderer.h"
+#include "viewer_ui.h"
 
 namespace keyanim {
 namespace {
 
 using gl::DisplayMode;
+using viewer::Console;
+using viewer::ConsoleLine;
+using viewer::PlayState;
+using viewer::ViewerHost;
+using viewer::ViewerScene;
+namespace fs = std::filesystem;
 
 Result<DisplayMode> ParseMode(const std::string& m) {
   if (m == "skinned" || m == "mesh") return DisplayMode::kSkinned;
@@ -58,37 +68,10 @@ Result<std::vector<Image>> ReadAllFrames(const std::string& path) {
   return frames;
 }
 
-namespace fs = std::filesystem;
-
-// A params file played as clip `clip`; `edited` starts as the file's
-// parameters and takes the panel's slider edits.
-struct TenState {
-  bool active = false;
-  int clip = -1;
-  TenParameters params;
-  TenParameterRig rig;
-  Eigen::MatrixXd edited;
-};
-
-struct Scene {
-  Rig rig;
-  RigPieces pieces;
-  std::vector<Image> video, silhouettes;
-  TenState ten;
-  std::vector<int> key_frames;  // timeline markers
-};
-
 bool IsParamsFile(const std::string& path) {
   const std::string suffix = ".params.json";
   return path.size() >= suffix.size() &&
          path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// Frame `frame` of clip `clip`: the 10-parameter clip is evaluated live.
-std::vector<Transform> PoseAt(const Scene& s, int clip, int frame) {
-  if (s.ten.active && clip == s.ten.clip)
-    return EvaluateTenParameters(s.ten.rig, s.rig.skeleton, s.ten.edited.row(frame));
-  return s.rig.clips[clip].frames[frame];
 }
 
 Result<std::string> ResolveRig(const ViewerOptions& o, const TenParameters& t) {
@@ -101,32 +84,25 @@ Result<std::string> ResolveRig(const ViewerOptions& o, const TenParameters& t) {
   return NotFound(o.file + ": its rig '" + t.rig_path + "' is not found; pass --rig RIG");
 }
 
-Status LoadTenParameters(const ViewerOptions& o, Scene& s) {
-  TenState& t = s.ten;
+Status LoadTenParameters(const ViewerOptions& o, ViewerScene& s) {
+  viewer::TenParameterScene& t = s.ten;
   KEYANIM_ASSIGN_OR_RETURN(t.params, ReadTenParameters(o.file));
   KEYANIM_ASSIGN_OR_RETURN(std::string rig_path, ResolveRig(o, t.params));
-  KEYANIM_ASSIGN_OR_RETURN(s.rig, ImportRig(rig_path));
+  KEYANIM_ASSIGN_OR_RETURN(Rig rig, ImportRig(rig_path));
   TenParameterRigOptions to;
-  to.rig_size = s.rig.Size();
+  to.rig_size = rig.Size();
   KEYANIM_ASSIGN_OR_RETURN(t.rig,
-                           MakeTenParameterRig(t.params, s.rig.skeleton, BaseName(rig_path), to));
+                           MakeTenParameterRig(t.params, rig.skeleton, BaseName(rig_path), to));
   t.edited = t.params.params;
-  // The clip only carries the timing; its poses come from PoseAt.
-  Clip c;
-  c.name = "10 parameters";
-  c.fps = t.params.fps;
-  c.has_translation.assign(s.rig.skeleton.num_joints(), false);
-  c.frames.assign(t.params.num_frames(), s.rig.skeleton.rest_local);
-  s.rig.clips.insert(s.rig.clips.begin(), c);
-  t.clip = 0;
+  s.host->SwapRig(std::make_unique<Rig>(std::move(rig)));
+  t.rig_version = s.host->rig_version();
   t.active = true;
-  s.key_frames = t.params.key_frames;
   return Status::Ok();
 }
 
 // A params file's run folder holds silhouettes.json (whose "source" is the
 // video) and silhouettes/: shown when --video / --silhouettes are not given.
-void RunFolderDefaults(const ViewerOptions& o, Scene& s) {
+void RunFolderDefaults(const ViewerOptions& o, ViewerScene& s) {
   const fs::path dir = fs::path(o.file).parent_path();
   std::error_code ec;
   if (!fs::exists(dir / "silhouettes.json", ec)) return;
@@ -139,31 +115,33 @@ void RunFolderDefaults(const ViewerOptions& o, Scene& s) {
   }
 }
 
-Result<Scene> LoadScene(const ViewerOptions& o) {
-  Scene s;
+Status LoadRigFile(const std::string& path, ViewerScene& s) {
+  KEYANIM_ASSIGN_OR_RETURN(Rig rig, ImportRig(path));
+  std::error_code ec;
+  const fs::path keys = fs::path(path).parent_path() / "keys.json";
+  if (fs::exists(keys, ec)) {
+    Result<std::vector<int>> k = ReadKeyFramesJson(keys.string());
+    if (k.ok()) s.file_keys = *k;
+  }
+  s.host->SwapRig(std::make_unique<Rig>(std::move(rig)));
+  return Status::Ok();
+}
+
+// The initial scene: FILE (a params file on its rig, or a rig) or --rig; an
+// --animation of the rig becomes the scene's animation (as kaLoadRig -a).
+Status LoadScene(const ViewerOptions& o, ViewerScene& s) {
   if (IsParamsFile(o.file)) {
     KEYANIM_RETURN_IF_ERROR(LoadTenParameters(o, s));
     RunFolderDefaults(o, s);
-  } else {
-    KEYANIM_ASSIGN_OR_RETURN(s.rig, ImportRig(o.file));
-    std::error_code ec;
-    const fs::path keys = fs::path(o.file).parent_path() / "keys.json";
-    if (fs::exists(keys, ec)) {
-      Result<std::vector<int>> k = ReadKeyFramesJson(keys.string());
-      if (k.ok()) s.key_frames = *k;
-    }
+  } else if (!o.file.empty() || !o.rig.empty()) {
+    KEYANIM_RETURN_IF_ERROR(LoadRigFile(o.file.empty() ? o.rig : o.file, s));
   }
-  if (s.rig.clips.empty()) {
-    // A rig without animations still shows its rest pose.
-    Clip rest;
-    rest.name = "rest";
-    rest.frames.push_back(s.rig.skeleton.rest_local);
-    rest.has_translation.assign(s.rig.skeleton.num_joints(), false);
-    s.rig.clips.push_back(rest);
-  }
-  if (!s.rig.meshes.empty()) {
-    auto pieces = BuildRigPieces(s.rig);
-    if (pieces.ok()) s.pieces = std::move(*pieces);
+  const Rig* rig = s.host->GetRig();
+  if (!o.animation.empty() && !(s.ten.active && o.animation == "10 parameters")) {
+    const Clip* clip = rig != nullptr ? rig->FindClip(o.animation) : nullptr;
+    if (clip == nullptr)
+      return NotFound((o.file.empty() ? o.rig : o.file) + ": no animation '" + o.animation + "'");
+    s.host->SetAnimation(*clip);
   }
   if (!o.video.empty()) {
     KEYANIM_ASSIGN_OR_RETURN(s.video, ReadAllFrames(o.video));
@@ -171,84 +149,85 @@ Result<Scene> LoadScene(const ViewerOptions& o) {
   if (!o.silhouettes.empty()) {
     KEYANIM_ASSIGN_OR_RETURN(s.silhouettes, ReadAllFrames(o.silhouettes));
   }
-  return s;
+  return Status::Ok();
 }
 
-int ClipIndex(const Rig& rig, const std::string& name) {
-  for (size_t i = 0; i < rig.clips.size(); ++i)
-    if (rig.clips[i].name == name) return static_cast<int>(i);
-  return name.empty() ? 0 : -1;
-}
-
-// Bottom-up RGBA rows from glReadPixels -> top-down BGR Image.
-Image ReadFramebuffer(int w, int h) {
-  std::vector<uint8_t> rgba(static_cast<size_t>(w) * h * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  Image im = Image::Zeros(w, h, 3);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c)
-        im.at(x, y, c) = rgba[(static_cast<size_t>(h - 1 - y) * w + x) * 4 + (2 - c)];
-  return im;
-}
-
-void UploadTexture(GLuint tex, const Image& im) {
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const GLenum fmt = im.channels == 1 ? GL_RED : im.channels == 3 ? GL_BGR : GL_BGRA;
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, im.width, im.height, 0, fmt, GL_UNSIGNED_BYTE,
-               im.data.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (im.channels == 1) {
-    const GLint swizzle[] = {GL_RED, GL_RED, GL_RED, GL_ONE};
-    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+// --exec lines, then --script, in the viewer's host; their output is also
+// printed (the error is the caller's to print).
+Status RunStartupCommands(const ViewerOptions& o, Console& console) {
+  const size_t first = console.lines().size();
+  Status status = Status::Ok();
+  for (const std::string& line : o.exec) {
+    status = console.Submit(line);
+    if (!status.ok()) break;
   }
-}
-
-// Copies `im` (top-down rows) into the bound draw framebuffer's rectangle
-// whose top-left corner is (x, y) from the top, scaled to iw x ih: a blit
-// needs no shader, and swapping the destination rows flips it upright.
-void BlitInset(const Image& im, int x, int y, int iw, int ih, int fb_h) {
-  Image rgb = im;
-  if (im.channels == 1) {  // a blit reads only red from a one-channel texture
-    rgb = Image::Zeros(im.width, im.height, 3);
-    for (int r = 0; r < im.height; ++r)
-      for (int c = 0; c < im.width; ++c)
-        for (int k = 0; k < 3; ++k) rgb.at(c, r, k) = im.at(c, r, 0);
+  if (status.ok() && !o.script.empty()) status = console.RunScriptFile(o.script);
+  if (!o.quiet) {
+    for (size_t i = first; i < console.lines().size(); ++i) {
+      const ConsoleLine& line = console.lines()[i];
+      if (line.kind == ConsoleLine::Kind::kResult || line.kind == ConsoleLine::Kind::kInfo)
+        std::printf("%s\n", line.text.c_str());
+      if (line.kind == ConsoleLine::Kind::kWarning)
+        std::fprintf(stderr, "warning: %s\n", line.text.c_str());
+    }
+    std::fflush(stdout);
   }
-  GLuint tex = 0, read = 0;
-  glGenTextures(1, &tex);
-  UploadTexture(tex, rgb);
-  GLint draw = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
-  glGenFramebuffers(1, &read);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
-  glBlitFramebuffer(0, 0, rgb.width, rgb.height, x, fb_h - y, x + iw, fb_h - y - ih,
-                    GL_COLOR_BUFFER_BIT, GL_LINEAR);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(draw));
-  glDeleteFramebuffers(1, &read);
-  glDeleteTextures(1, &tex);
+  return status;
 }
 
-// The video and silhouette insets of a screenshot: stacked at the top left,
-// a quarter of the width each.
-void DrawInsets(const Scene& s, int frame, int w, int h) {
-  int y = 8;
-  for (const std::vector<Image>* frames : {&s.video, &s.silhouettes}) {
-    if (frames->empty()) continue;
-    const Image& im = (*frames)[std::min<size_t>(frame, frames->size() - 1)];
-    const int iw = w / 4, ih = iw * im.height / std::max(im.width, 1);
-    BlitInset(im, 8, y, iw, ih, h);
-    y += ih + 4;
+// The GPU side of the host's rig, rebuilt whenever a command replaces it.
+struct RigView {
+  uint64_t version = ~uint64_t{0};
+  RigPieces pieces;
+  std::unique_ptr<gl::SceneRenderer> renderer;
+};
+
+// Returns true when the rig changed (the caller re-frames the camera).
+Result<bool> SyncRigView(const ViewerHost& host, RigView& view) {
+  if (view.version == host.rig_version()) return false;
+  view.version = host.rig_version();
+  view.renderer.reset();
+  view.pieces = RigPieces();
+  const Rig* rig = host.GetRig();
+  if (rig == nullptr) return true;
+  if (!rig->meshes.empty()) {
+    auto pieces = BuildRigPieces(*rig);
+    if (pieces.ok()) view.pieces = std::move(*pieces);
   }
+  auto renderer = std::make_unique<gl::SceneRenderer>();
+  KEYANIM_RETURN_IF_ERROR(renderer->Init(*rig, view.pieces));
+  view.renderer = std::move(renderer);
+  return true;
 }
 
-Status HeadlessScreenshot(const ViewerOptions& o, Scene& s, int clip_index, DisplayMode mode, int w,
-                          int h) {
-  const Clip& clip = s.rig.clips[clip_index];
+// The current source's pose; a failing source (a node without a model)
+// draws the rest pose and says why once in the console.
+std::vector<Transform> CurrentPose(ViewerScene& s, PlayState& p) {
+  Result<std::vector<Transform>> pose =
+      viewer::EvaluateSource(*s.host, s.ten, viewer::CurrentSource(p), viewer::CurrentFrame(s, p));
+  if (pose.ok()) {
+    p.last_pose_error.clear();
+    return std::move(*pose);
+  }
+  if (pose.status().message() != p.last_pose_error) {
+    p.last_pose_error = pose.status().message();
+    s.console->AddLine(ConsoleLine::Kind::kError, "error: playback: " + p.last_pose_error);
+  }
+  return s.host->GetRig()->skeleton.rest_local;
+}
+
+Status NoRig() {
+  return FailedPrecondition(
+      "view: no rig to draw (give FILE or --rig, or load one: --exec \"kaLoadRig FILE\")");
+}
+
+Status HeadlessScreenshot(const ViewerOptions& o, ViewerScene& s, PlayState& p, int w, int h) {
+  const Rig* rig = s.host->GetRig();
+  if (rig == nullptr) return NoRig();
+  viewer::UpdateSources(s, p);
+  KEYANIM_ASSIGN_OR_RETURN(
+      const std::vector<Transform> pose,
+      viewer::EvaluateSource(*s.host, s.ten, viewer::CurrentSource(p), viewer::CurrentFrame(s, p)));
   KEYANIM_ASSIGN_OR_RETURN(auto context, CreateHeadlessGlContext());
   GLuint fbo = 0, rb[2] = {0, 0};
   glGenFramebuffers(1, &fbo);
@@ -261,159 +240,92 @@ Status HeadlessScreenshot(const ViewerOptions& o, Scene& s, int clip_index, Disp
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
   Image im;
+  Status status = Status::Ok();
   {
-    gl::SceneRenderer scene;
-    KEYANIM_RETURN_IF_ERROR(scene.Init(s.rig, s.pieces));
-    const int f = std::clamp(o.frame, 0, clip.num_frames() - 1);
-    scene.Draw(PoseAt(s, clip_index, f), gl::OrbitCamera::Side(s.rig, w, h), mode, w, h, true);
-    DrawInsets(s, f, w, h);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-    im = ReadFramebuffer(w, h);
+    RigView view;
+    Result<bool> synced = SyncRigView(*s.host, view);
+    status = synced.status();
+    if (status.ok()) {
+      view.renderer->Draw(pose, gl::OrbitCamera::Side(*rig, w, h), static_cast<DisplayMode>(p.mode),
+                          w, h, true);
+      gl::DrawInsets(s.video, s.silhouettes, viewer::CurrentFrame(s, p), w, h);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+      im = gl::ReadFramebuffer(w, h);
+    }
   }
   glDeleteFramebuffers(1, &fbo);
   glDeleteRenderbuffers(2, rb);
+  KEYANIM_RETURN_IF_ERROR(status);
   return WriteImage(o.screenshot, im);
 }
 
-struct PlayState {
-  int clip = 0;
-  double time_s = 0.0, speed = 1.0;
-  bool playing = true, loop = true, grid = true;
-  int mode = 0;
-  gl::OrbitCamera camera;
-};
-
-int FrameAt(const Clip& clip, double t) {
-  return std::clamp(static_cast<int>(std::floor(t * clip.fps + 1e-6)), 0, clip.num_frames() - 1);
+// One frame of the window: UI, then the rig as the UI's commands left it.
+void DrawFrame(ViewerScene& s, PlayState& p, RigView& view, bool ui, int fw, int fh,
+               GLuint tex[2]) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  viewer::UpdateSources(s, p);
+  viewer::HandleInput(s, p, fw, fh);
+  if (ui) {
+    viewer::Panel(s, p, fw, fh, tex);
+    viewer::ConsoleWindow(s, p, fw, fh);
+  }
+  ImGui::Render();
+  // The console may have replaced the rig: never draw with a stale renderer.
+  viewer::UpdateSources(s, p);
+  Result<bool> changed = SyncRigView(*s.host, view);
+  if (!changed.ok()) {
+    s.console->AddLine(ConsoleLine::Kind::kError, "error: " + changed.status().message());
+  } else if (*changed && s.host->GetRig() != nullptr) {
+    p.camera = gl::OrbitCamera::Side(*s.host->GetRig(), fw, fh);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (view.renderer) {
+    view.renderer->Draw(CurrentPose(s, p), p.camera, static_cast<DisplayMode>(p.mode), fw, fh,
+                        p.grid);
+  } else {
+    glViewport(0, 0, fw, fh);
+    glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-// A marker under the timeline slider at each key frame. The positions follow
-// Dear ImGui 1.86's SliderBehaviorT: 2 px padding, an integer grab of
-// max(width / frames, GrabMinSize), its centre spanning the rest.
-void KeyMarkers(const std::vector<int>& keys, int frames, float width) {
-  if (keys.empty() || frames < 2) return;
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  const float pad = 2.0f, slider = width - 2 * pad;
-  const float grab = std::max(slider / frames, ImGui::GetStyle().GrabMinSize);
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  for (int k : keys) {
-    if (k < 0 || k >= frames) continue;
-    const float x = lo.x + pad + grab / 2 + (slider - grab) * k / (frames - 1);
-    draw->AddTriangleFilled(ImVec2(x, hi.y - 6), ImVec2(x - 4, hi.y + 2), ImVec2(x + 4, hi.y + 2),
-                            IM_COL32(255, 170, 40, 255));
+Status WindowLoop(GLFWwindow* win, const ViewerOptions& o, ViewerScene& s, PlayState& p) {
+  GLuint tex[2];
+  glGenTextures(2, tex);
+  Status status = Status::Ok();
+  {
+    RigView view;
+    const bool shot = !o.screenshot.empty();
+    // The UI's windows settle their size over a few frames: a screenshot
+    // with the UI is taken on the fourth.
+    const int shot_frame = o.ui ? 4 : 1;
+    double last = glfwGetTime();
+    for (int n = 1; status.ok() && !glfwWindowShouldClose(win); ++n) {
+      glfwPollEvents();
+      const double now = glfwGetTime();
+      viewer::UpdateSources(s, p);
+      viewer::AdvanceTime(s, p, now - last);
+      last = now;
+      int fw = 0, fh = 0;
+      glfwGetFramebufferSize(win, &fw, &fh);
+      DrawFrame(s, p, view, !shot || o.ui, fw, fh, tex);
+      if (shot && n >= shot_frame) {
+        if (s.host->GetRig() == nullptr) status = NoRig();
+        if (status.ok()) status = WriteImage(o.screenshot, gl::ReadFramebuffer(fw, fh));
+        break;
+      }
+      glfwSwapBuffers(win);
+      if (o.exit_after_frames > 0 && n >= o.exit_after_frames) break;
+    }
   }
+  glDeleteTextures(2, tex);
+  return status;
 }
 
-// The study's ten parameters of the current frame as sliders; an edit
-// changes that frame's parameters (in memory) and pauses, so the rig moves
-// at once and stays where it was put. "reset" restores the file's values.
-void TenParameterSliders(Scene& s, PlayState& p, int frame) {
-  TenState& t = s.ten;
-  if (!t.active || p.clip != t.clip) return;
-  if (!ImGui::CollapsingHeader("10 parameters", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::TextDisabled("edits frame %d (the file is not changed)", frame);
-  const char* names[6] = {"pelvis tx", "pelvis ty", "pelvis tz",
-                          "pelvis rx", "pelvis ry", "pelvis rz"};
-  const Eigen::MatrixXd& file = t.params.params;
-  for (int c = 0; c < t.edited.cols(); ++c) {
-    float lo = -180, hi = 180;
-    if (c < 3) {
-      lo = static_cast<float>(file(frame, c) - s.rig.Size());
-      hi = static_cast<float>(file(frame, c) + s.rig.Size());
-    } else if (c >= 6) {
-      lo = static_cast<float>(std::min(-0.5, file.col(c).minCoeff() - 0.1));
-      hi = static_cast<float>(std::max(1.5, file.col(c).maxCoeff() + 0.1));
-    }
-    const std::string label =
-        c < 6 ? names[c] : "w key " + std::to_string(t.params.key_frames[c - 6]);
-    float v = static_cast<float>(t.edited(frame, c));
-    if (ImGui::SliderFloat(label.c_str(), &v, lo, hi, "%.3f")) {
-      t.edited(frame, c) = v;
-      p.playing = false;
-    }
-  }
-  if (ImGui::Button("reset frame")) t.edited.row(frame) = file.row(frame);
-  ImGui::SameLine();
-  if (ImGui::Button("reset all")) t.edited = file;
-}
-
-void Panel(Scene& s, PlayState& p, int w, int h, GLuint tex[2]) {
-  const Clip& clip = s.rig.clips[p.clip];
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("keyanim");
-  ImGui::Text("%s", std::filesystem::path(s.rig.source_path).filename().c_str());
-  if (ImGui::BeginCombo("animation", clip.name.c_str())) {
-    for (size_t i = 0; i < s.rig.clips.size(); ++i)
-      if (ImGui::Selectable(s.rig.clips[i].name.c_str(), static_cast<int>(i) == p.clip))
-        p.clip = static_cast<int>(i), p.time_s = 0;
-    ImGui::EndCombo();
-  }
-  const char* modes[] = {"skinned mesh", "pieces", "ellipsoids", "skeleton"};
-  ImGui::Combo("display", &p.mode, modes, 4);
-  if (ImGui::Button(p.playing ? "pause" : "play")) p.playing = !p.playing;
-  ImGui::SameLine();
-  ImGui::Checkbox("loop", &p.loop);
-  ImGui::SameLine();
-  ImGui::Checkbox("grid", &p.grid);
-  float speed = static_cast<float>(p.speed);
-  if (ImGui::SliderFloat("speed", &speed, 0.05f, 4.0f, "%.2fx")) p.speed = speed;
-  int frame = FrameAt(clip, p.time_s);
-  // The timeline: scrubbing sets the time to the frame's start.
-  const float timeline_w = ImGui::CalcItemWidth();
-  if (ImGui::SliderInt("frame", &frame, 0, clip.num_frames() - 1))
-    p.time_s = frame / clip.fps, p.playing = false;
-  KeyMarkers(s.key_frames, clip.num_frames(), timeline_w);
-  if (!s.key_frames.empty()) {
-    ImGui::TextUnformatted("keys:");
-    for (int k : s.key_frames) {
-      ImGui::SameLine();
-      if (ImGui::SmallButton(std::to_string(k).c_str()) && k < clip.num_frames())
-        p.time_s = k / clip.fps, p.playing = false, frame = k;
-    }
-  }
-  TenParameterSliders(s, p, frame);
-  if (ImGui::Button("side view")) p.camera = gl::OrbitCamera::Side(s.rig, w, h);
-  ImGui::SameLine();
-  ImGui::TextDisabled("space play, arrows step, F frame");
-  for (int k = 0; k < 2; ++k) {
-    const std::vector<Image>& frames = k == 0 ? s.video : s.silhouettes;
-    if (frames.empty()) continue;
-    const Image& im = frames[std::min<size_t>(frame, frames.size() - 1)];
-    UploadTexture(tex[k], im);
-    const float iw = 340.0f, ih = iw * im.height / std::max(im.width, 1);
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex[k])), ImVec2(iw, ih));
-  }
-  ImGui::End();
-}
-
-void HandleInput(GLFWwindow* win, Scene& s, PlayState& p, int w, int h) {
-  ImGuiIO& io = ImGui::GetIO();
-  const Clip& clip = s.rig.clips[p.clip];
-  if (!io.WantCaptureKeyboard) {
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) p.playing = !p.playing;
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)))
-      p.playing = false, p.time_s = (FrameAt(clip, p.time_s) + 1) % clip.num_frames() / clip.fps;
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)))
-      p.playing = false,
-      p.time_s = (FrameAt(clip, p.time_s) + clip.num_frames() - 1) % clip.num_frames() / clip.fps;
-    if (ImGui::IsKeyPressed(GLFW_KEY_F)) {
-      const gl::OrbitCamera side = gl::OrbitCamera::Side(s.rig, w, h);
-      p.camera.target = side.target, p.camera.distance = side.distance;
-      p.camera.focal_px = side.focal_px;
-    }
-  }
-  if (!io.WantCaptureMouse) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-      p.camera.yaw_deg -= io.MouseDelta.x * 0.4;
-      p.camera.pitch_deg = std::clamp(p.camera.pitch_deg + io.MouseDelta.y * 0.4, -89.0, 89.0);
-    }
-    if (io.MouseWheel != 0) p.camera.distance *= std::pow(0.9, io.MouseWheel);
-  }
-  (void)win;
-}
-
-Status RunWindow(const ViewerOptions& o, Scene& s, int clip_index, DisplayMode mode, int w, int h) {
+Status RunWindow(const ViewerOptions& o, ViewerScene& s, PlayState& p, int w, int h) {
   glfwSetErrorCallback([](int, const char*) {});
   if (!glfwInit())
     return FailedPrecondition("view: cannot open a window (no display? set DISPLAY)");
@@ -421,7 +333,8 @@ Status RunWindow(const ViewerOptions& o, Scene& s, int clip_index, DisplayMode m
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
-  GLFWwindow* win = glfwCreateWindow(w, h, ("keyanim view - " + o.file).c_str(), nullptr, nullptr);
+  const std::string title = "keyanim view" + (o.file.empty() ? "" : " - " + o.file);
+  GLFWwindow* win = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
   if (!win) {
     glfwTerminate();
     return FailedPrecondition("view: cannot create an OpenGL 3.3 core window");
@@ -436,48 +349,7 @@ Status RunWindow(const ViewerOptions& o, Scene& s, int clip_index, DisplayMode m
     ImGui::GetIO().IniFilename = nullptr;
     ImGui_ImplGlfw_InitForOpenGL(win, true);
     ImGui_ImplOpenGL3_Init("#version 330");
-    GLuint tex[2];
-    glGenTextures(2, tex);
-    {
-      gl::SceneRenderer scene;
-      status = scene.Init(s.rig, s.pieces);
-      PlayState p;
-      p.clip = clip_index;
-      p.mode = static_cast<int>(mode);
-      p.camera = gl::OrbitCamera::Side(s.rig, w, h);
-      if (!o.screenshot.empty()) p.playing = false, p.time_s = o.frame / s.rig.clips[p.clip].fps;
-      double last = glfwGetTime();
-      for (int n = 1; status.ok() && !glfwWindowShouldClose(win); ++n) {
-        glfwPollEvents();
-        const double now = glfwGetTime();
-        const Clip& clip = s.rig.clips[p.clip];
-        if (p.playing) {
-          p.time_s += (now - last) * p.speed;
-          if (p.time_s >= clip.duration_s())
-            p.time_s = p.loop ? std::fmod(p.time_s, clip.duration_s()) : clip.duration_s() - 1e-9;
-        }
-        last = now;
-        int fw = w, fh = h;
-        glfwGetFramebufferSize(win, &fw, &fh);
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-        ImGui::NewFrame();
-        HandleInput(win, s, p, fw, fh);
-        if (o.screenshot.empty()) Panel(s, p, fw, fh, tex);
-        ImGui::Render();
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        scene.Draw(PoseAt(s, p.clip, FrameAt(clip, p.time_s)), p.camera,
-                   static_cast<DisplayMode>(p.mode), fw, fh, p.grid);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        if (!o.screenshot.empty()) {
-          status = WriteImage(o.screenshot, ReadFramebuffer(fw, fh));
-          break;
-        }
-        glfwSwapBuffers(win);
-        if (o.exit_after_frames > 0 && n >= o.exit_after_frames) break;
-      }
-    }
-    glDeleteTextures(2, tex);
+    status = WindowLoop(win, o, s, p);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -487,18 +359,46 @@ Status RunWindow(const ViewerOptions& o, Scene& s, int clip_index, DisplayMode m
   return status;
 }
 
+// `view` typed into the viewer's own console would open a second window on
+// the same thread: refused.
+bool viewer_running = false;
+
 }  // namespace
 
 Status RunViewer(const ViewerOptions& o) {
+  if (viewer_running) return FailedPrecondition("view: the viewer is already running");
   int w = 0, h = 0;
   KEYANIM_RETURN_IF_ERROR(ParseViewSize(o.size, &w, &h));
   KEYANIM_ASSIGN_OR_RETURN(DisplayMode mode, ParseMode(o.mode));
-  KEYANIM_ASSIGN_OR_RETURN(Scene s, LoadScene(o));
-  const int clip = ClipIndex(s.rig, o.animation);
-  if (clip < 0) return NotFound(o.file + ": no animation '" + o.animation + "'");
-  if (!o.screenshot.empty() && !o.screenshot_window)
-    return HeadlessScreenshot(o, s, clip, mode, w, h);
-  return RunWindow(o, s, clip, mode, w, h);
+  ViewerHost host(o.registry);
+  host.SetQuiet(true);  // no terminal progress bars under the window
+  Console console(o.registry, host);
+  host.SetMessageSink([&console](plugin::MessageLevel level, const std::string& text) {
+    const ConsoleLine::Kind kind = level == plugin::MessageLevel::kError ? ConsoleLine::Kind::kError
+                                   : level == plugin::MessageLevel::kWarning
+                                       ? ConsoleLine::Kind::kWarning
+                                       : ConsoleLine::Kind::kInfo;
+    console.AddLine(kind, text);
+  });
+  ViewerScene s;
+  s.host = &host;
+  s.console = &console;
+  KEYANIM_RETURN_IF_ERROR(LoadScene(o, s));
+  host.SetCurrentTime(o.frame);
+  viewer_running = true;
+  Status status = RunStartupCommands(o, console);
+  PlayState p;
+  p.mode = static_cast<int>(mode);
+  if (!o.screenshot.empty()) p.playing = false;
+  if (status.ok()) {
+    if (!o.screenshot.empty() && !o.screenshot_window) {
+      status = HeadlessScreenshot(o, s, p, w, h);
+    } else {
+      status = RunWindow(o, s, p, w, h);
+    }
+  }
+  viewer_running = false;
+  return status;
 }
 
 }  // namespace keyanim

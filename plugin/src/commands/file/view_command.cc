@@ -27,7 +27,8 @@ class ViewCommand : public Command {
                    "Rig for a params file (default: the rig the file records); without FILE, "
                    "the rig to view"));
     s.AddFlag(Flag("animation", ArgType::kString, "Animation to start with (default: the first)"));
-    s.AddFlag(Flag("video", ArgType::kString, "Clip shown in the inset, synced with the animation"));
+    s.AddFlag(
+        Flag("video", ArgType::kString, "Clip shown in the inset, synced with the animation"));
     s.AddFlag(Flag("silhouettes", ArgType::kString, "Folder of silhouettes/masks, synced"));
     s.AddFlag(Flag("mode", ArgType::kString, "skinned | pieces | ellipsoids | skeleton")
                   .Choices({"skinned", "pieces", "ellipsoids", "skeleton"})
