@@ -24,7 +24,7 @@ foreach(d ${_test_dirs})
   file(GLOB srcs CONFIGURE_DEPENDS ${d}/*_test.cc ${d}/*_support.cc)
   add_executable(${target} ${srcs})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(${target} PRIVATE keyanim_plugin keyanim_exporter keyanim_core
+  target_link_libraries(${target} PRIVATE keyanim::plugin keyanim_exporter keyanim_core
                         GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
                         assimp::assimp ${OpenCV_LIBS} keyanim_warnings)
   if(TARGET keyanim_viewer)
@@ -34,8 +34,9 @@ foreach(d ${_test_dirs})
     KEYANIM_TEST_DATA_DIR="${KEYANIM_DATA_DIR}"
     KEYANIM_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
     KEYANIM_TEST_TMP_DIR="${KEYANIM_TEST_TMP_DIR}/${name}"
-    KEYANIM_BINARY="$<TARGET_FILE:keyanim>")
-  add_dependencies(${target} keyanim)
+    KEYANIM_BINARY="$<TARGET_FILE:keyanim>"
+    KEYANIM_PLUGIN_PATH="$<TARGET_FILE:keyanim_plugin>")
+  add_dependencies(${target} keyanim keyanim_plugin)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "KEYANIM_DATA_DIR=${KEYANIM_DATA_DIR}" TIMEOUT 600)
 endforeach()
@@ -49,4 +50,16 @@ endforeach()
 
 if(KEYANIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# A shared library that is not a keyanim plugin (no entry points), for the
+# loader's "missing entry point" error (tests/plugin/api/loader_test.cc).
+if(TARGET plugin_api_tests)
+  add_library(keyanim_no_entry_plugin MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/api/no_entry_plugin.cc)
+  target_link_libraries(keyanim_no_entry_plugin PRIVATE keyanim_warnings)
+  set_target_properties(keyanim_no_entry_plugin PROPERTIES
+    PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
+  target_compile_definitions(plugin_api_tests PRIVATE
+    KEYANIM_NO_ENTRY_PLUGIN_PATH="$<TARGET_FILE:keyanim_no_entry_plugin>")
+  add_dependencies(plugin_api_tests keyanim_no_entry_plugin)
 endif()

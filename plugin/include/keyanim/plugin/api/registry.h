@@ -52,6 +52,8 @@ class Registry {
   // The owner recorded for registrations made while a plugin initialises
   // (set by the loader around initializePlugin).
   void SetCurrentOwner(std::string owner) { current_owner_ = std::move(owner); }
+  // (Additive, API helper) the owner set above; empty outside initializePlugin.
+  const std::string& CurrentOwner() const { return current_owner_; }
 
  private:
   std::map<std::string, CommandEntry> commands_;
