@@ -1,36 +1,146 @@
-// keyanim: the batch host. Parses argv, runs one command, prints errors as one
-// line "keyanim: error: <file>: <problem>" and exits non-zero.
+// keyanim: the batch host (like mayabatch). It loads the keyanim plugin by
+// path (libkeyanim_plugin.so beside the executable, $KEYANIM_PLUGIN, or
+// --plugin PATH), offers the plugin's file commands as argv subcommands, and
+// runs any registry command through `exec "CMD -flag value"` or a script
+// through `script FILE`. Errors are one line, "keyanim: error: <command>:
+// <file>: <problem>", and a non-zero exit.
 #include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
 
-#include "cli.h"
+#include <CLI/CLI.hpp>
+
+#include "argv_bridge.h"
+#include "batch_host.h"
+#include "keyanim/plugin/api/loader.h"
+#include "keyanim/plugin/api/registry.h"
+
+namespace {
+
+using keyanim::Status;
+namespace plugin = keyanim::plugin;
+
+// --plugin must be known before the subcommands (they come from the plugin)
+// are declared, so it is read ahead of CLI11, which parses it again for --help.
+std::string PluginPathFromArgv(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--plugin") == 0 && i + 1 < argc) return argv[i + 1];
+    if (std::strncmp(argv[i], "--plugin=", 9) == 0) return argv[i] + 9;
+  }
+  return plugin::DefaultPluginPath();
+}
+
+struct Session {
+  plugin::Registry registry;
+  std::unique_ptr<plugin::PluginLibrary> library;
+  bool quiet = false;
+  std::function<Status()> action;
+};
+
+Status RunOne(Session& s, const std::string& name, const std::vector<std::string>& tokens) {
+  keyanim::cli::BatchHost host(&s.registry, s.quiet);
+  const plugin::CommandEntry* entry = s.registry.FindCommand(name);
+  const plugin::Syntax syntax = entry->syntax ? entry->syntax() : plugin::Syntax();
+  KEYANIM_ASSIGN_OR_RETURN(plugin::ArgDatabase args, plugin::ParseArguments(name, syntax, tokens));
+  KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<plugin::Command> command,
+                           plugin::Execute(s.registry, host, name, args));
+  keyanim::cli::PrintResult(command->result());
+  return Status::Ok();
+}
+
+Status RunExec(Session& s, const std::vector<std::string>& words) {
+  keyanim::cli::BatchHost host(&s.registry, s.quiet);
+  // Several words are one command line ("keyanim exec help kaPredict").
+  std::string line;
+  for (const std::string& w : words) line += (line.empty() ? "" : " ") + w;
+  KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<plugin::Command> command,
+                           plugin::Execute(s.registry, host, line));
+  keyanim::cli::PrintResult(command->result());
+  return Status::Ok();
+}
+
+Status RunScriptFile(Session& s, const std::string& path, const std::vector<std::string>& defs) {
+  std::map<std::string, std::string> variables;
+  for (const std::string& d : defs) {
+    const size_t eq = d.find('=');
+    if (eq == std::string::npos || eq == 0)
+      return keyanim::InvalidArgument("-D " + d + ": expected NAME=VALUE");
+    variables[d.substr(0, eq)] = d.substr(eq + 1);
+  }
+  keyanim::cli::BatchHost host(&s.registry, s.quiet);
+  plugin::UndoStack undo;
+  const Status status = plugin::RunScript(s.registry, host, path, &undo, variables);
+  // The undo queue and the nodes hold the plugin's code: drop them first.
+  undo.Clear();
+  host.ClearNodes();
+  return status;
+}
+
+void AddHostCommands(CLI::App& app, Session& s) {
+  auto words = std::make_shared<std::vector<std::string>>();
+  CLI::App* exec = app.add_subcommand(
+      "exec", "Run one registry command, Maya-style: keyanim exec \"kaSelectKeys -c 4\"");
+  exec->add_option("command", *words, "The command line ('help' lists every command)")
+      ->required();
+  exec->callback([&s, words] { s.action = [&s, words] { return RunExec(s, *words); }; });
+
+  auto file = std::make_shared<std::string>();
+  auto defs = std::make_shared<std::vector<std::string>>();
+  CLI::App* script = app.add_subcommand(
+      "script", "Run a script: one command per line, // comments, stops at the first error");
+  script->add_option("file", *file, "The script (e.g. examples/export_clip.kas)")->required();
+  script->add_option("-D,--define", *defs, "Set ${NAME} in the script (repeatable)")
+      ->type_name("NAME=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  script->callback([&s, file, defs] {
+    s.action = [&s, file, defs] { return RunScriptFile(s, *file, *defs); };
+  });
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "keyanim: monocular animal video -> key frames -> animation of your rig.\n"
-      "Run 'keyanim <command> --help' for a command's options."};
-  app.require_subcommand(1);
-  keyanim::cli::Dispatcher dispatcher;
-  app.add_flag("-q,--quiet", dispatcher.quiet, "No progress bars or informational output");
-  app.set_version_flag("--version", "keyanim 0.1.0");
-  keyanim::cli::RegisterRigCommands(app, dispatcher);
-  keyanim::cli::RegisterVideoCommands(app, dispatcher);
-  keyanim::cli::RegisterModelCommands(app, dispatcher);
-  keyanim::cli::RegisterPredictCommands(app, dispatcher);
-  keyanim::cli::RegisterViewerCommands(app, dispatcher);
-  keyanim::cli::RegisterCyclesCommands(app, dispatcher);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  if (!dispatcher.action) {
-    std::fprintf(stderr, "keyanim: error: no command given (see keyanim --help)\n");
-    return 2;
-  }
-  const keyanim::Status status = dispatcher.action();
-  if (!status.ok()) {
-    std::fprintf(stderr, "keyanim: error: %s\n", status.message().c_str());
+  Session s;
+  const std::string plugin_path = PluginPathFromArgv(argc, argv);
+  auto loaded = plugin::PluginLibrary::Load(plugin_path, s.registry);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "keyanim: error: %s\n", loaded.status().message().c_str());
     return 1;
   }
-  return 0;
+  s.library = std::move(*loaded);
+
+  CLI::App app{
+      "keyanim: monocular animal video -> key frames -> animation of your rig.\n"
+      "Run 'keyanim <command> --help' for a command's options; the scene commands\n"
+      "(kaLoadRig, kaPredict, ...) run through exec and script: 'keyanim exec help'."};
+  app.require_subcommand(1);
+  app.fallthrough();  // -q after the subcommand, as before the registry
+  app.add_flag("-q,--quiet", s.quiet, "No progress bars or informational output");
+  std::string plugin_flag;  // already read by PluginPathFromArgv
+  app.add_option("--plugin", plugin_flag, "The plugin library to load (default: " + plugin_path + ")")
+      ->type_name("PATH");
+  app.set_version_flag("--version", "keyanim 0.1.0");
+  keyanim::cli::AddArgvCommands(
+      app, s.registry, [&s](const std::string& name, const std::vector<std::string>& tokens) {
+        s.action = [&s, name, tokens] { return RunOne(s, name, tokens); };
+      });
+  AddHostCommands(app, s);
+  int code = 0;
+  try {
+    app.parse(argc, argv);
+    const Status status = s.action ? s.action() : keyanim::InvalidArgument("no command given");
+    if (!status.ok()) {
+      std::fprintf(stderr, "keyanim: error: %s\n", status.message().c_str());
+      code = 1;
+    }
+  } catch (const CLI::ParseError& e) {
+    code = app.exit(e);
+  }
+  s.action = nullptr;
+  return code;
 }
