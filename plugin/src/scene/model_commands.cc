@@ -121,6 +121,7 @@ std::string JoinKeys(const std::vector<int>& keys) {
 }
 
 // kaSelectKeys [-c/-count N] [-cr/-criterion C] [-k/-keys LIST] [-r/-reference POSES]
+//            | -q/-query
 class SelectKeysCommand : public NodeMemberCommand<std::vector<int>> {
  public:
   SelectKeysCommand() : NodeMemberCommand(&KeyModelNode::keys, &KeyModelNode::SetKeys) {}
@@ -134,12 +135,18 @@ class SelectKeysCommand : public NodeMemberCommand<std::vector<int>> {
         .AddFlag(criterion)
         .AddFlag("k", "keys", ArgType::kIntList, "these keys instead (e.g. 3,17,40,52)")
         .AddFlag("r", "reference", ArgType::kString,
-                 "pose matrix CSV of every frame, for -criterion optimal");
+                 "pose matrix CSV of every frame, for -criterion optimal")
+        .AddFlag("q", "query", ArgType::kBool, "return the current keys");
     return s;
   }
 
   Status DoIt(const ArgDatabase& args, Host& host) override {
     KEYANIM_ASSIGN_OR_RETURN(KeyModelNode * node, FindKeyModel(host));
+    if (args.GetBool("query")) {
+      SetResult(JoinKeys(node->keys()));
+      return Status::Ok();
+    }
+    query_ = false;
     if (!node->analysis()) return FailedPrecondition("no analysis: run kaAnalyze first");
     const Eigen::MatrixXd& p = node->analysis()->KeyProjections(false);
     const int frames = static_cast<int>(p.rows());
@@ -160,6 +167,11 @@ class SelectKeysCommand : public NodeMemberCommand<std::vector<int>> {
     SetResult(JoinKeys(keys));
     return Apply(host, std::move(keys));
   }
+
+  bool IsUndoable() const override { return !query_; }
+
+ private:
+  bool query_ = true;
 };
 
 }  // namespace
