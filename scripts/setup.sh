@@ -17,12 +17,18 @@ for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then
+  AS_ROOT=()
   if [[ $(id -u) -ne 0 ]]; then
-    echo "setup.sh: need root to install: ${missing[*]}" >&2
-    exit 1
+    # A user with sudo gets asked once; without either, say what is missing.
+    if command -v sudo >/dev/null; then
+      AS_ROOT=(sudo DEBIAN_FRONTEND=noninteractive)
+    else
+      echo "setup.sh: need root (or sudo) to install: ${missing[*]}" >&2
+      exit 1
+    fi
   fi
   echo "setup.sh: installing ${#missing[@]} Debian packages: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  "${AS_ROOT[@]}" apt-get update -qq
+  "${AS_ROOT[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
