@@ -6,7 +6,7 @@ foreach(f ${_benches})
   get_filename_component(name ${f} NAME_WE)
   add_executable(${name} ${f})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-  target_link_libraries(${name} PRIVATE keyanim_plugin keyanim_exporter keyanim_core
+  target_link_libraries(${name} PRIVATE keyanim::plugin keyanim_exporter keyanim_core
                         benchmark::benchmark ${OpenCV_LIBS} keyanim_warnings)
   if(TARGET keyanim_viewer)
     target_link_libraries(${name} PRIVATE keyanim_viewer)

@@ -1,6 +1,17 @@
 // Decode-only vs full silhouette extraction of the same clip, side by side
 // in one run (issue 3 target: silhouettes >= 0.5x the decode-only rate).
-// Prints the median frames per second of each and their ratio.
+//
+// Each iteration decodes the clip once and extracts its silhouettes once,
+// back to back, so both see the same machine load (the 2 cores are shared);
+// the counters are per repetition: decode_fps, silhouettes_fps and
+// ratio = silhouettes_fps / decode_fps. Judge the median aggregate of
+// `ratio` over repetitions:
+//   silhouettes_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true
+// (scripts/bench.sh passes these). Default clips: the bundled plate clip and
+// every clip of ../shared/data/clips present; or give clip paths after the
+// benchmark flags.
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,55 +24,76 @@
 
 namespace {
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+namespace fs = std::filesystem;
 
 double Seconds(const std::chrono::steady_clock::time_point& t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int Run(const std::string& clip, int repeats) {
-  std::vector<double> decode_fps, sil_fps;
+void BM_SilhouettesVsDecode(benchmark::State& state, const std::string& clip) {
+  double decode_s = 0, sil_s = 0;
+  int64_t frames = 0;
   std::string method;
-  for (int r = 0; r < repeats; ++r) {
+  for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
     auto src = keyanim::FrameSource::Open(clip);
-    if (!src.ok()) return std::fprintf(stderr, "%s\n", src.status().message().c_str()), 1;
+    if (!src.ok()) return state.SkipWithError(src.status().message().c_str());
     keyanim::Image f;
     int n = 0;
     while (*(*src)->Next(&f)) ++n;
-    decode_fps.push_back(n / Seconds(t0));
+    benchmark::DoNotOptimize(f.data.data());
+    decode_s += Seconds(t0);
     t0 = std::chrono::steady_clock::now();
     auto s = keyanim::ExtractSilhouettes(clip, {});
-    if (!s.ok()) return std::fprintf(stderr, "%s\n", s.status().message().c_str()), 1;
-    sil_fps.push_back(s->size() / Seconds(t0));
+    if (!s.ok()) return state.SkipWithError(s.status().message().c_str());
+    sil_s += Seconds(t0);
+    if (s->size() != n) return state.SkipWithError("extraction and decode count differently");
+    frames += n;
     method = keyanim::MethodName(s->method);
   }
-  const double d = Median(decode_fps), s = Median(sil_fps);
-  std::printf(
-      "%-60s method %-10s decode %7.0f fps  silhouettes %7.0f fps  ratio %.2f (target >= 0.5) %s\n",
-      clip.c_str(), method.c_str(), d, s, s / d, s / d >= 0.5 ? "OK" : "BELOW TARGET");
-  return 0;
+  state.counters["frames"] = static_cast<double>(frames) / state.iterations();
+  state.counters["decode_fps"] = frames / decode_s;
+  state.counters["silhouettes_fps"] = frames / sil_s;
+  // Same frames in both: the rate ratio is the time ratio.
+  state.counters["ratio"] = decode_s / sil_s;
+  state.SetLabel(method + (method == "pan" ? " (panning camera)" : " (fixed camera)"));
+}
+
+std::vector<std::string> DefaultClips() {
+  std::vector<std::string> clips = {std::string(KEYANIM_TEST_ASSETS_DIR) +
+                                    "/clips/horse_breed_gallop_plate/clip.mp4"};
+  const std::string data = KEYANIM_TEST_DATA_DIR;
+  std::error_code ec;
+  if (data.empty() || !fs::is_directory(data + "/clips", ec)) return clips;
+  std::vector<std::string> shared;
+  for (const auto& e : fs::directory_iterator(data + "/clips", ec))
+    if (fs::exists(e.path() / "clip.mp4", ec)) shared.push_back((e.path() / "clip.mp4").string());
+  std::sort(shared.begin(), shared.end());
+  clips.insert(clips.end(), shared.begin(), shared.end());
+  return clips;
+}
+
+std::string ShortName(const std::string& clip, bool bundled) {
+  const fs::path p(clip);
+  const std::string dir = p.parent_path().filename().string();
+  return (bundled ? "assets/" : "") + (dir.empty() ? p.filename().string() : dir);
 }
 
 }  // namespace
 
-// Usage: silhouettes_bench [CLIP ...] (default: the bundled plate clip and,
-// when the shared data is present, one clip per method family).
 int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
   std::vector<std::string> clips(argv + 1, argv + argc);
-  if (clips.empty()) {
-    clips.push_back(std::string(KEYANIM_TEST_ASSETS_DIR) +
-                    "/clips/horse_breed_gallop_plate/clip.mp4");
-    const std::string data = KEYANIM_TEST_DATA_DIR;
-    for (const char* c : {"horse_breed_gallop_static", "horse_breed_gallop_pan"}) {
-      const std::string p = data + "/clips/" + c + "/clip.mp4";
-      if (!data.empty() && std::filesystem::exists(p)) clips.push_back(p);
-    }
-  }
-  int rc = 0;
-  for (const std::string& c : clips) rc |= Run(c, 7);
-  return rc;
+  const bool defaults = clips.empty();
+  if (defaults) clips = DefaultClips();
+  for (size_t i = 0; i < clips.size(); ++i)
+    benchmark::RegisterBenchmark(
+        ("BM_SilhouettesVsDecode/" + ShortName(clips[i], defaults && i == 0)).c_str(),
+        BM_SilhouettesVsDecode, clips[i])
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(2)
+        ->UseRealTime();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
 }

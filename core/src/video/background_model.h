@@ -3,12 +3,54 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "keyanim/base/status.h"
 #include "keyanim/video/image.h"
+#include "keyanim/video/segmentation.h"
 
 namespace keyanim::internal {
+
+// Scratch buffers reused from frame to frame of one job, so that a clip's
+// frames do not each allocate (and page-fault) their own frame-sized images.
+// One per job; not for use by two threads at once.
+class Workspace {
+ public:
+  Workspace();
+  ~Workspace();
+  Workspace(Workspace&&) noexcept;
+  Workspace& operator=(Workspace&&) noexcept;
+  struct Buffers;  // OpenCV matrices, defined in opencv_segmentation.cc
+  Buffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
+
+// A rectangle of frame pixels [x, x + width) x [y, y + height).
+struct PixelBox {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+// A cleaned mask kept only inside its bounding box.
+struct CleanedMask {
+  MaskMoments moments;  // of the cleaned mask, frame pixels; area 0: empty
+  Image box;            // the cleaned mask over moments' box, channels 1, 0 / 255
+};
+// Exactly CleanMask(mask, max_hole_fraction) followed by ComputeMaskMoments,
+// but with the component labelling confined to `near` (where the animal was
+// in the previous frame, grown by a margin) when that region provably holds
+// the answer: the largest component lies inside it, off its inner edges, and
+// nothing reaching out of it (or lying outside) could be as large. Otherwise
+// the whole frame is labelled. near.width 0: the whole frame.
+CleanedMask CleanMaskNear(const Image& mask, double max_hole_fraction, const PixelBox& near,
+                          Workspace* ws);
+// The search region for the next frame: `m`'s box grown by half its size
+// plus 8 pixels on each side, clipped to the frame (width 0 if m is empty).
+PixelBox NearBox(const MaskMoments& m, int frame_width, int frame_height);
+// The frame-sized mask holding `c.box` at its place.
+Image FullMask(const CleanedMask& c, int frame_width, int frame_height);
 
 // A fixed background prepared for subtracting it from many frames: its 3x3
 // per-channel range (computed once, not per frame) and a per-pixel threshold.
@@ -18,8 +60,11 @@ struct Subtractor {
   Image threshold;   // channels 1: a pixel is foreground when its difference exceeds this
 };
 Subtractor MakeSubtractor(const Image& background, int threshold);
-// Foreground mask of `frame` (same size as the background), by the rule of
-// SubtractBackground in segmentation.h with the subtractor's thresholds.
+// Foreground mask of `frame` (same size as the background) into `*mask`, by
+// the rule of SubtractBackground in segmentation.h with the subtractor's
+// thresholds.
+void Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows, Image* mask,
+              Workspace* ws);
 Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows);
 // Raises the threshold where the background itself differs from how the
 // video shows it (a sharp edge the codec smears, the horizon line): per

@@ -126,45 +126,162 @@ MaskMoments ComputeMaskMoments(const Image& mask) {
   return m;
 }
 
-Image CleanMask(const Image& mask, double max_hole_fraction) {
-  cv::Mat bin, joined;
-  cv::compare(View(mask), 128, bin, cv::CMP_GE);
+namespace internal {
+
+struct Workspace::Buffers {
+  cv::Mat above, below, d3, diff, local;            // subtraction, frame-sized
+  cv::Mat bin, closed, joined;                      // cleaning, frame-sized
+  cv::Mat labels, stats, centroids, keep, holes_in;  // cleaning, region-sized
+};
+Workspace::Workspace() : buffers_(std::make_unique<Buffers>()) {}
+Workspace::~Workspace() = default;
+Workspace::Workspace(Workspace&&) noexcept = default;
+Workspace& Workspace::operator=(Workspace&&) noexcept = default;
+
+}  // namespace internal
+
+namespace {
+
+using internal::CleanedMask;
+
+// The holes of the kept component and the measurements, inside `h`: its box
+// grown by one pixel (clipped to the frame), so that every background pixel
+// on h's edge joins the frame border outside the box and is no hole.
+void FillHolesAndMeasure(const cv::Mat& keep_in, const cv::Rect& h, double max_hole_fraction,
+                         internal::Workspace::Buffers& b, CleanedMask* out) {
+  cv::Mat keep = keep_in;
+  const int area = cv::countNonZero(keep);
+  // Holes: background components (4-connected, the dual of 8-connected
+  // foreground) that do not touch h's edge.
+  cv::bitwise_not(keep, b.holes_in);
+  const int nh = cv::connectedComponentsWithStats(b.holes_in, b.labels, b.stats, b.centroids, 4,
+                                                  CV_32S);
+  const double max_hole = max_hole_fraction * area;
+  std::vector<uint8_t> fill(nh, 0);
+  for (int i = 1; i < nh; ++i) {
+    const int x = b.stats.at<int>(i, cv::CC_STAT_LEFT), y = b.stats.at<int>(i, cv::CC_STAT_TOP);
+    const int w = b.stats.at<int>(i, cv::CC_STAT_WIDTH), hh = b.stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    const bool edge = x == 0 || y == 0 || x + w == h.width || y + hh == h.height;
+    fill[i] = !edge && b.stats.at<int>(i, cv::CC_STAT_AREA) <= max_hole;
+  }
+  MaskMoments& m = out->moments;
+  int x0 = h.width, y0 = h.height, x1 = -1, y1 = -1;
+  double sx = 0, sy = 0;
+  for (int y = 0; y < keep.rows; ++y) {
+    const int* l = b.labels.ptr<int>(y);
+    uint8_t* k = keep.ptr<uint8_t>(y);
+    for (int x = 0; x < keep.cols; ++x) {
+      if (fill[l[x]]) k[x] = 255;
+      if (!k[x]) continue;
+      ++m.area, sx += x, sy += y;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  if (m.area == 0) return;
+  m.centroid_x = h.x + sx / m.area + 0.5, m.centroid_y = h.y + sy / m.area + 0.5;
+  m.box_x = h.x + x0, m.box_y = h.y + y0, m.box_width = x1 - x0 + 1, m.box_height = y1 - y0 + 1;
+  out->box = FromMat(keep(cv::Rect(x0, y0, m.box_width, m.box_height)));
+}
+
+// The cleaning with the components labelled inside `r` only; `bin` is the
+// closed mask, `joined` its dilation. False when r
+// cannot prove that its largest component is the frame's: that component
+// touches one of r's inner edges (it may go on outside), ties another, or
+// something outside r, or reaching out of it, could be as large.
+bool CleanInRegion(const cv::Mat& bin, const cv::Mat& joined, int64_t total, const cv::Rect& r,
+                   double max_hole_fraction, internal::Workspace::Buffers& b, CleanedMask* out) {
+  const int n = cv::connectedComponentsWithStats(joined(r), b.labels, b.stats, b.centroids, 8,
+                                                 CV_32S);
+  const bool full = r.width == bin.cols && r.height == bin.rows;
+  if (n <= 1) return full || total == 0;
+  auto stat = [&](int i, int what) { return b.stats.at<int>(i, what); };
+  int best = 1;
+  bool tie = false;
+  int64_t inside = 0;
+  for (int i = 1; i < n; ++i) {
+    inside += stat(i, cv::CC_STAT_AREA);
+    if (stat(i, cv::CC_STAT_AREA) > stat(best, cv::CC_STAT_AREA)) {
+      best = i, tie = false;
+    } else if (i != best && stat(i, cv::CC_STAT_AREA) == stat(best, cv::CC_STAT_AREA)) {
+      tie = true;
+    }
+  }
+  if (!full) {
+    auto reaches_out = [&](int i) {
+      const int x = stat(i, cv::CC_STAT_LEFT), y = stat(i, cv::CC_STAT_TOP);
+      const int w = stat(i, cv::CC_STAT_WIDTH), h = stat(i, cv::CC_STAT_HEIGHT);
+      return (r.x > 0 && x == 0) || (r.y > 0 && y == 0) ||
+             (r.x + r.width < bin.cols && x + w == r.width) ||
+             (r.y + r.height < bin.rows && y + h == r.height);
+    };
+    const int64_t outside = total - inside, a = stat(best, cv::CC_STAT_AREA);
+    if (tie || reaches_out(best) || outside >= a) return false;
+    for (int i = 1; i < n; ++i)
+      if (i != best && reaches_out(i) && stat(i, cv::CC_STAT_AREA) + outside >= a) return false;
+  }
+  const cv::Rect bb(r.x + stat(best, cv::CC_STAT_LEFT) - 1, r.y + stat(best, cv::CC_STAT_TOP) - 1,
+                    stat(best, cv::CC_STAT_WIDTH) + 2, stat(best, cv::CC_STAT_HEIGHT) + 2);
+  const cv::Rect h = bb & cv::Rect(0, 0, bin.cols, bin.rows);  // inside r: best is off r's inner edges
+  cv::compare(b.labels(h - r.tl()), best, b.keep, cv::CMP_EQ);
+  cv::bitwise_and(b.keep, bin(h), b.keep);
+  FillHolesAndMeasure(b.keep, h, max_hole_fraction, b, out);
+  return true;
+}
+
+}  // namespace
+
+namespace internal {
+
+CleanedMask CleanMaskNear(const Image& mask, double max_hole_fraction, const PixelBox& near,
+                          Workspace* ws) {
+  Workspace::Buffers& b = ws->buffers();
+  cv::compare(View(mask), 128, b.bin, cv::CMP_GE);
   // Components are found on the mask dilated by one pixel, so a part cut
   // off by a one- or two-pixel gap (a neck whose colour matches the
   // backdrop) still belongs to the animal; only the mask's own pixels are kept.
   // A closing first mends one-pixel cracks (where the animal crosses a sharp
   // background edge, the edge-tolerant difference loses a line).
   const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  cv::morphologyEx(bin, bin, cv::MORPH_CLOSE, k3);
-  cv::dilate(bin, joined, k3);
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(joined, labels, stats, centroids, 8, CV_32S);
-  if (n <= 1) return Image::Zeros(mask.width, mask.height, 1);
-  int best = 1;
-  for (int i = 2; i < n; ++i)
-    if (stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
-  cv::Mat keep = (labels == best) & bin;
-  const int area = cv::countNonZero(keep);
-  // Holes: background components (4-connected, the dual of 8-connected
-  // foreground) that do not touch the frame border.
-  cv::Mat holes_in;
-  cv::bitwise_not(keep, holes_in);
-  const int nh = cv::connectedComponentsWithStats(holes_in, labels, stats, centroids, 4, CV_32S);
-  const double max_hole = max_hole_fraction * area;
-  std::vector<uint8_t> fill(nh, 0);
-  for (int i = 1; i < nh; ++i) {
-    const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
-    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    const bool border = x == 0 || y == 0 || x + w == mask.width || y + h == mask.height;
-    fill[i] = !border && stats.at<int>(i, cv::CC_STAT_AREA) <= max_hole;
-  }
-  for (int y = 0; y < keep.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uint8_t* k = keep.ptr<uint8_t>(y);
-    for (int x = 0; x < keep.cols; ++x)
-      if (fill[l[x]]) k[x] = 255;
-  }
-  return FromMat(keep);
+  cv::morphologyEx(b.bin, b.closed, cv::MORPH_CLOSE, k3);
+  cv::dilate(b.closed, b.joined, k3);
+  const int64_t total = cv::countNonZero(b.joined);
+  CleanedMask out;
+  const cv::Rect frame(0, 0, mask.width, mask.height);
+  const cv::Rect r = cv::Rect(near.x, near.y, near.width, near.height) & frame;
+  // Labelling a whole frame is most of the cleaning's cost: the animal's
+  // neighbourhood usually settles it (see CleanInRegion for when it cannot).
+  if (r.area() > 0 && r != frame &&
+      CleanInRegion(b.closed, b.joined, total, r, max_hole_fraction, b, &out))
+    return out;
+  out = CleanedMask();
+  CleanInRegion(b.closed, b.joined, total, frame, max_hole_fraction, b, &out);
+  return out;
+}
+
+PixelBox NearBox(const MaskMoments& m, int frame_width, int frame_height) {
+  if (m.area == 0) return {};
+  const int gx = m.box_width / 2 + 8, gy = m.box_height / 2 + 8;
+  const int x0 = std::max(0, m.box_x - gx), y0 = std::max(0, m.box_y - gy);
+  const int x1 = std::min(frame_width, m.box_x + m.box_width + gx);
+  const int y1 = std::min(frame_height, m.box_y + m.box_height + gy);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+Image FullMask(const CleanedMask& c, int frame_width, int frame_height) {
+  Image full = Image::Zeros(frame_width, frame_height, 1);
+  const MaskMoments& m = c.moments;
+  for (int y = 0; y < m.box_height; ++y)
+    std::memcpy(&full.data[static_cast<size_t>(m.box_y + y) * frame_width + m.box_x],
+                &c.box.data[static_cast<size_t>(y) * m.box_width], m.box_width);
+  return full;
+}
+
+}  // namespace internal
+
+Image CleanMask(const Image& mask, double max_hole_fraction) {
+  internal::Workspace ws;
+  return internal::FullMask(internal::CleanMaskNear(mask, max_hole_fraction, {}, &ws), mask.width,
+                            mask.height);
 }
 
 namespace {
@@ -173,17 +290,19 @@ namespace {
 // The range, not the pixel itself: the video's compression (4:2:0 chroma,
 // blocking) moves sharp background edges by a pixel, which would otherwise
 // light up every edge of the plate.
-cv::Mat Difference(const Image& frame, const internal::Subtractor& s) {
-  cv::Mat above, below, d3;
-  cv::subtract(View(frame), View(s.hi), above);  // saturating: 0 inside the range
-  cv::subtract(View(s.lo), View(frame), below);
-  cv::max(above, below, d3);
-  cv::Mat diff(frame.height, frame.width, CV_8U);
-  const uint8_t* p = d3.ptr<uint8_t>(0);
-  uint8_t* d = diff.ptr<uint8_t>(0);
+void Difference(const Image& frame, const internal::Subtractor& s, cv::Mat* diff) {
+  diff->create(frame.height, frame.width, CV_8U);
+  const uint8_t* f = frame.data.data();
+  const uint8_t* lo = s.lo.data.data();
+  const uint8_t* hi = s.hi.data.data();
+  uint8_t* d = diff->ptr<uint8_t>(0);
   const size_t n = static_cast<size_t>(frame.width) * frame.height;
-  for (size_t i = 0; i < n; ++i, p += 3) d[i] = std::max({p[0], p[1], p[2]});
-  return diff;
+  // One pass, no 3-channel temporaries: 0 inside the range.
+  for (size_t i = 0; i < n; ++i, f += 3, lo += 3, hi += 3) {
+    int m = 0;
+    for (int c = 0; c < 3; ++c) m = std::max({m, f[c] - hi[c], lo[c] - f[c]});
+    d[i] = static_cast<uint8_t>(m);
+  }
 }
 
 // Pixels that are a darker copy of the background (a cast shadow) get 0.
@@ -209,16 +328,16 @@ void SuppressShadows(const Image& frame, const internal::Subtractor& s, cv::Mat*
 // to the animal when more than half of it is animal, i.e. when its
 // difference exceeds half of its neighbours' strongest (the pure animal
 // next to it). A fixed threshold alone grows the outline by a pixel.
-Image Threshold(const cv::Mat& diff, const Image& threshold) {
-  cv::Mat local;
-  cv::dilate(diff, local, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-  Image mask = Image::Zeros(diff.cols, diff.rows, 1);
+void Threshold(const cv::Mat& diff, const Image& threshold, cv::Mat* local, Image* mask) {
+  cv::dilate(diff, *local, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  if (mask->width != diff.cols || mask->height != diff.rows || mask->channels != 1)
+    *mask = Image::Zeros(diff.cols, diff.rows, 1);
   const uint8_t* d = diff.ptr<uint8_t>(0);
-  const uint8_t* m = local.ptr<uint8_t>(0);
+  const uint8_t* m = local->ptr<uint8_t>(0);
   const uint8_t* t = threshold.data.data();
-  for (size_t i = 0; i < mask.data.size(); ++i)
-    mask.data[i] = d[i] > t[i] && 2 * d[i] >= m[i] ? 255 : 0;
-  return mask;
+  uint8_t* out = mask->data.data();
+  for (size_t i = 0; i < mask->data.size(); ++i)
+    out[i] = d[i] > t[i] && 2 * d[i] >= m[i] ? 255 : 0;
 }
 
 }  // namespace
@@ -239,10 +358,19 @@ Subtractor MakeSubtractor(const Image& background, int threshold) {
   return s;
 }
 
+void Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows, Image* mask,
+              Workspace* ws) {
+  Workspace::Buffers& b = ws->buffers();
+  Difference(frame, s, &b.diff);
+  if (suppress_shadows) SuppressShadows(frame, s, &b.diff);
+  Threshold(b.diff, s.threshold, &b.local, mask);
+}
+
 Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows) {
-  cv::Mat diff = Difference(frame, s);
-  if (suppress_shadows) SuppressShadows(frame, s, &diff);
-  return Threshold(diff, s.threshold);
+  Workspace ws;
+  Image mask;
+  Subtract(frame, s, suppress_shadows, &mask, &ws);
+  return mask;
 }
 
 void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
@@ -256,12 +384,17 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
   // Away from the animal: outside its first-pass mask grown by 3 pixels (the
   // outline pixels the first pass missed must not count as background).
   const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7));
-  std::vector<cv::Mat> diffs, near;
-  for (const Image* f : frames) {
-    diffs.push_back(Difference(*f, first));
-    const Image m = CleanMask(Threshold(diffs.back(), first.threshold), max_hole_fraction);
-    near.emplace_back();
-    cv::dilate(View(m), near.back(), grow);
+  std::vector<cv::Mat> diffs(frames.size()), near(frames.size());
+  Workspace ws;
+  Workspace::Buffers& b = ws.buffers();
+  Image raw;
+  PixelBox around;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    Difference(*frames[k], first, &diffs[k]);
+    Threshold(diffs[k], first.threshold, &b.local, &raw);
+    const CleanedMask c = CleanMaskNear(raw, max_hole_fraction, around, &ws);
+    around = NearBox(c.moments, raw.width, raw.height);
+    cv::dilate(View(FullMask(c, raw.width, raw.height)), near[k], grow);
   }
   std::vector<uint8_t> v(frames.size());
   for (size_t i = 0; i < px; ++i) {

@@ -80,6 +80,9 @@ struct Plan {
   bool color_fitted = false;
   std::vector<Offset> offsets;  // per frame, pan only
   FrameCache cache;
+  internal::Workspace workspace;  // per-frame scratch buffers
+  Image raw;                      // the current frame's raw mask
+  internal::PixelBox near;        // where to look for the animal in the next frame
 };
 
 void Report(const ProgressFn& progress, double fraction, const char* label) {
@@ -198,7 +201,8 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   return Status::Ok();
 }
 
-Result<Image> Segment(const Image& frame, int index, const SilhouetteOptions& options, Plan* plan) {
+// The raw mask of `frame` into plan->raw.
+Status Segment(const Image& frame, int index, const SilhouetteOptions& options, Plan* plan) {
   switch (plan->method) {
     case SilhouetteMethod::kColor:
       if (!plan->color_fitted) {
@@ -207,15 +211,20 @@ Result<Image> Segment(const Image& frame, int index, const SilhouetteOptions& op
                                                  options.hint_x, options.hint_y));
         plan->color_fitted = true;
       }
-      return internal::ColorMask(frame, plan->color);
+      plan->raw = internal::ColorMask(frame, plan->color);
+      return Status::Ok();
     case SilhouetteMethod::kPan: {
       const Offset& o = plan->offsets[index];
       const Image window =
           internal::MosaicWindow(plan->mosaic, o[0], o[1], frame.width, frame.height);
-      return SubtractBackground(frame, window, options.diff_threshold, options.suppress_shadows);
+      KEYANIM_ASSIGN_OR_RETURN(plan->raw, SubtractBackground(frame, window, options.diff_threshold,
+                                                             options.suppress_shadows));
+      return Status::Ok();
     }
     default:
-      return internal::Subtract(frame, plan->subtractor, options.suppress_shadows);
+      internal::Subtract(frame, plan->subtractor, options.suppress_shadows, &plan->raw,
+                         &plan->workspace);
+      return Status::Ok();
   }
 }
 
@@ -225,14 +234,6 @@ struct BoxMask {
   int x = 0, y = 0;
   Image mask;
 };
-
-BoxMask CutBox(const Image& mask, const MaskMoments& m) {
-  BoxMask b{m.box_x, m.box_y, Image::Zeros(m.box_width, m.box_height, 1)};
-  for (int y = 0; y < m.box_height; ++y)
-    std::copy_n(&mask.data[static_cast<size_t>(y + m.box_y) * mask.width + m.box_x], m.box_width,
-                &b.mask.data[static_cast<size_t>(y) * m.box_width]);
-  return b;
-}
 
 // Pass 2: segment, clean, measure every frame.
 Status SegmentAll(FrameSource& src, const SilhouetteOptions& options, Plan* plan, Silhouettes* out,
@@ -256,20 +257,24 @@ Status SegmentAll(FrameSource& src, const SilhouetteOptions& options, Plan* plan
     }
     if (plan->method == SilhouetteMethod::kPan && i >= static_cast<int>(plan->offsets.size()))
       return DataLoss(src.FrameName(i) + ": more frames on the second read than the first");
-    KEYANIM_ASSIGN_OR_RETURN(Image raw, Segment(*f, i, options, plan));
-    const Image mask = CleanMask(raw, options.max_hole_fraction);
-    const MaskMoments m = ComputeMaskMoments(mask);
+    KEYANIM_RETURN_IF_ERROR(Segment(*f, i, options, plan));
+    internal::CleanedMask clean =
+        internal::CleanMaskNear(plan->raw, options.max_hole_fraction, plan->near, &plan->workspace);
+    const MaskMoments& m = clean.moments;
+    plan->near = internal::NearBox(m, src.width(), src.height());
     if (m.area < std::max<int64_t>(1, min_area))
       return FailedPrecondition(src.FrameName(i) + ": no animal found (mask of " +
                                 std::to_string(m.area) + " px, need " +
                                 std::to_string(std::max<int64_t>(1, min_area)) + ")");
-    if (options.on_mask) KEYANIM_RETURN_IF_ERROR(options.on_mask(i, mask));
+    if (options.on_mask)
+      KEYANIM_RETURN_IF_ERROR(
+          options.on_mask(i, internal::FullMask(clean, src.width(), src.height())));
     SilhouetteFrame rec{m.centroid_x, m.centroid_y, m.box_x, m.box_y, m.box_width,
                         m.box_height, m.area,       0,       0};
     if (plan->method == SilhouetteMethod::kPan)
       rec.camera_x = plan->offsets[i][0], rec.camera_y = plan->offsets[i][1];
     out->frames.push_back(rec);
-    boxes->push_back(CutBox(mask, m));
+    boxes->push_back(BoxMask{m.box_x, m.box_y, std::move(clean.box)});
     Report(progress, start + (1 - start) * 0.95 * Fraction(src, i + 1), "silhouettes");
   }
   if (out->frames.empty()) return FailedPrecondition(src.path() + ": no frames");
