@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "keyanim/anim/ten_parameters.h"
+#include "keyanim/base/file_util.h"
 #include "keyanim/model/analysis_model.h"
 
 namespace keyanim {
@@ -30,6 +32,17 @@ std::string SilhouetteSource(const fs::path& folder) {
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return "";
   return j.value("source", std::string());
+}
+
+void PrintParameters(const ParameterCycles& p, double pc_period) {
+  const CycleAnalysis& a = p.analysis;
+  std::printf("10-parameter poses (%s): period %.2f frames (PCs: %.2f), %d cycle(s) of %d samples\n",
+              BaseName(p.source).c_str(), a.period.period, pc_period, a.num_cycles(), a.length);
+  for (size_t c = 0; c < p.columns.size(); ++c) {
+    const Eigen::VectorXd m = a.mean.col(static_cast<Eigen::Index>(c));
+    std::printf("  %-10s mean cycle range [%.3f, %.3f], mean std %.3f\n", p.columns[c].c_str(),
+                m.minCoeff(), m.maxCoeff(), a.stddev.col(static_cast<Eigen::Index>(c)).mean());
+  }
 }
 
 void PrintText(const CycleAnalysis& a, const std::string& out) {
@@ -63,6 +76,29 @@ double ResolveModelFps(const std::string& model_path, double fps) {
   return 0;
 }
 
+std::string ResolveParamsPath(const std::string& model_path, const std::string& params) {
+  if (!params.empty()) return params;
+  std::error_code ec;
+  const fs::path found = fs::path(model_path).parent_path() / "animation.params.json";
+  return fs::is_regular_file(found, ec) ? found.string() : "";
+}
+
+Result<ParameterCycles> ParameterCyclesOf(const std::string& params_path,
+                                          const AnalysisModel& model, double fps,
+                                          const CycleOptions& options) {
+  KEYANIM_ASSIGN_OR_RETURN(TenParameters t, ReadTenParameters(params_path));
+  if (t.num_frames() != model.num_frames)
+    return InvalidArgument(params_path + ": " + std::to_string(t.num_frames()) +
+                           " frames of parameters, the model has " +
+                           std::to_string(model.num_frames));
+  const Eigen::MatrixXd& locate =
+      model.filtered_trajectories.size() ? model.filtered_trajectories : model.trajectories;
+  Result<ParameterCycles> p = AnalyzeParameterCycles(t.params, t.key_frames, locate, fps, options);
+  if (!p.ok()) return p.status().WithContext(params_path);
+  p->source = params_path;
+  return p;
+}
+
 Result<CycleAnalysis> RunCycles(const CyclesCommandOptions& o) {
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, LoadAnalysisModel(o.model));
   CycleOptions co;
@@ -77,7 +113,15 @@ Result<CycleAnalysis> RunCycles(const CyclesCommandOptions& o) {
   Result<CycleAnalysis> a = AnalyzeCycles(model.trajectories, locate, fps, co);
   if (!a.ok()) return a.status().WithContext(o.model);
   const std::string out = o.out.empty() ? CyclesPath(o.model) : o.out;
-  KEYANIM_RETURN_IF_ERROR(SaveCycles(out, *a, o.model));
+  const std::string params_path = ResolveParamsPath(o.model, o.params);
+  Result<ParameterCycles> params = FailedPrecondition("no params file");
+  if (!params_path.empty()) {
+    params = ParameterCyclesOf(params_path, model, fps, co);
+    if (!params.ok() && !o.params.empty()) return params.status();
+    if (!params.ok() && !o.quiet && !o.json)
+      std::printf("note: no 10-parameter statistics: %s\n", params.status().message().c_str());
+  }
+  KEYANIM_RETURN_IF_ERROR(SaveCycles(out, *a, o.model, params.ok() ? &*params : nullptr));
   if (o.json) {
     nlohmann::json j = {{"out", out},
                         {"frames", a->num_frames},
@@ -91,8 +135,17 @@ Result<CycleAnalysis> RunCycles(const CyclesCommandOptions& o) {
                         {"length", a->length},
                         {"dims", a->num_dims},
                         {"dynamics_r2", a->dynamics.r2}};
+    if (params.ok())
+      j["parameters"] = {{"source", params->source},
+                         {"columns", params->columns},
+                         {"period_frames", params->analysis.period.period},
+                         {"period_seconds", params->analysis.period_seconds()},
+                         {"starts", params->analysis.starts},
+                         {"cycles", params->analysis.num_cycles()},
+                         {"length", params->analysis.length}};
     std::printf("%s\n", j.dump(1).c_str());
   } else if (!o.quiet) {
+    if (params.ok()) PrintParameters(*params, a->period.period);
     PrintText(*a, out);
   }
   return a;

@@ -11,6 +11,9 @@
 #include "keyanim/keys/condition.h"
 #include "keyanim/keys/spline.h"
 #include "keyanim/plugin/cycles_command.h"
+#include "keyanim/plugin/predict_command.h"
+#include "report/report_internal.h"
+#include "report/svg_plot.h"
 
 namespace keyanim {
 namespace {
@@ -18,7 +21,15 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+using report::Col;
+using report::Escape;
+using report::Frames;
+using report::kColors;
+using report::ListText;
+using report::Marker;
+using report::Num;
+using report::Plot;
+using report::Series;
 
 // RFC 4648 base64, hand-written: a dozen lines, no library of the stack has it.
 std::string Base64(const std::string& in) {
@@ -38,107 +49,23 @@ std::string Base64(const std::string& in) {
   return out;
 }
 
-std::string Escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
-
-std::string Num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.2f", v);
-  return b;
-}
-
-struct Series {
-  std::string name;
-  std::vector<double> x, y;
-  std::string color;
-  bool dashed = false;
-};
-struct Marker {
-  double x, y;
-  std::string color;
-  bool down = false;  // triangle pointing down (a minimum) instead of up
-};
-
-// One line plot as an <svg class="plot">: axes box, tick labels at the data
-// range, polylines, markers, optional vertical lines (e.g. cycle starts).
-std::string Plot(const std::string& title, const std::vector<Series>& series,
-                 const std::vector<Marker>& markers, const std::vector<double>& vlines,
-                 const std::vector<double>& key_lines = {}) {
-  const double w = 640, h = 220, l = 50, r = 10, top = 24, bottom = 28;
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (const Series& s : series)
-    for (size_t i = 0; i < s.x.size(); ++i)
-      x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]), y0 = std::min(y0, s.y[i]),
-      y1 = std::max(y1, s.y[i]);
-  if (!(x1 > x0)) x1 = x0 + 1;
-  if (!(y1 > y0)) y1 = y0 + 1;
-  auto px = [&](double x) { return l + (x - x0) / (x1 - x0) * (w - l - r); };
-  auto py = [&](double y) { return h - bottom - (y - y0) / (y1 - y0) * (h - top - bottom); };
-  std::ostringstream o;
-  o << "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\""
-    << h << "\" viewBox=\"0 0 " << w << " " << h << "\">\n<text x=\"" << l << "\" y=\"16\" "
-    << "class=\"title\">" << Escape(title) << "</text>\n<rect x=\"" << l << "\" y=\"" << top
-    << "\" width=\"" << w - l - r << "\" height=\"" << h - top - bottom
-    << "\" fill=\"none\" stroke=\"#999\"/>\n";
-  o << "<text x=\"" << l << "\" y=\"" << h - 8 << "\" class=\"tick\">" << Num(x0)
-    << "</text><text x=\"" << w - r << "\" y=\"" << h - 8 << "\" class=\"tick\" "
-    << "text-anchor=\"end\">" << Num(x1) << "</text><text x=\"" << l - 4 << "\" y=\"" << py(y1) + 4
-    << "\" class=\"tick\" text-anchor=\"end\">" << Num(y1) << "</text><text x=\"" << l - 4
-    << "\" y=\"" << py(y0) << "\" class=\"tick\" text-anchor=\"end\">" << Num(y0) << "</text>\n";
-  for (double v : vlines)
-    o << "<line class=\"start\" x1=\"" << px(v) << "\" x2=\"" << px(v) << "\" y1=\"" << top
-      << "\" y2=\"" << h - bottom << "\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n";
-  for (double v : key_lines)
-    o << "<line class=\"key\" x1=\"" << px(v) << "\" x2=\"" << px(v) << "\" y1=\"" << top
-      << "\" y2=\"" << h - bottom << "\" stroke=\"#e6a700\" stroke-width=\"2\" opacity=\"0.6\"/>\n";
-  double legend_x = l + 8;
-  for (const Series& s : series) {
-    o << "<path class=\"series\" fill=\"none\" stroke=\"" << s.color << "\" stroke-width=\"1.5\""
-      << (s.dashed ? " stroke-dasharray=\"5 3\"" : "") << " d=\"";
-    for (size_t i = 0; i < s.x.size(); ++i)
-      o << (i ? " L" : "M") << Num(px(s.x[i])) << "," << Num(py(s.y[i]));
-    o << "\"/>\n<text x=\"" << legend_x << "\" y=\"" << top + 14 << "\" class=\"legend\" fill=\""
-      << s.color << "\">" << Escape(s.name) << "</text>\n";
-    legend_x += 9 * s.name.size() + 16;
-  }
-  for (const Marker& m : markers) {
-    const double x = px(m.x), y = py(m.y), d = m.down ? 5 : -5;
-    o << "<path class=\"marker\" fill=\"" << m.color << "\" d=\"M" << Num(x - 4) << ","
-      << Num(y - d) << " L" << Num(x + 4) << "," << Num(y - d) << " L" << Num(x) << ","
-      << Num(y + d * 0.2) << " Z\"/>\n";
-  }
-  o << "</svg>\n";
-  return o.str();
-}
-
-std::vector<double> Frames(int n) {
-  std::vector<double> x(n);
-  for (int i = 0; i < n; ++i) x[i] = i;
-  return x;
-}
-
-std::vector<double> Col(const Eigen::MatrixXd& m, int c) {
-  return std::vector<double>(m.col(c).data(), m.col(c).data() + m.rows());
-}
-
 json Columns(const Eigen::MatrixXd& m) {
   json cols = json::array();
   for (Eigen::Index c = 0; c < m.cols(); ++c) cols.push_back(Col(m, static_cast<int>(c)));
   return cols;
+}
+
+json CycleJson(const CycleAnalysis& c) {
+  return {{"period_frames", c.period.period}, {"period_seconds", c.period_seconds()},
+          {"starts", c.starts},               {"ends", c.ends},
+          {"mean", Columns(c.mean)},          {"stddev", Columns(c.stddev)}};
+}
+
+// NaN (not computed) as null: JSON has no NaN.
+json Finite(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
+  return a;
 }
 
 json DataJson(const ReportData& d) {
@@ -158,13 +85,40 @@ json DataJson(const ReportData& d) {
             {"condition", d.condition},
             {"spline_keys", d.spline_keys},
             {"thumbnail_frames", d.thumbnail_frames}};
-  if (d.has_cycles)
-    j["cycles"] = {{"period_frames", d.cycles.period.period},
-                   {"period_seconds", d.cycles.period_seconds()},
-                   {"starts", d.cycles.starts},
-                   {"ends", d.cycles.ends},
-                   {"mean", Columns(d.cycles.mean)},
-                   {"stddev", Columns(d.cycles.stddev)}};
+  if (d.has_cycles) j["cycles"] = CycleJson(d.cycles);
+  if (d.has_cluster) {
+    const ClusterFitData& c = d.cluster;
+    j["cluster"] = {{"control_points", c.control_points}, {"labels", c.labels},
+                    {"keys", c.keys},                     {"centroids", Columns(c.centroids)},
+                    {"samples_per_frame", c.samples_per_frame}, {"spline", Columns(c.spline)}};
+  }
+  if (d.has_key_count_errors) {
+    const KeyCountErrorData& e = d.key_count_errors;
+    json by = json::object();
+    for (size_t c = 0; c < e.criteria.size(); ++c)
+      by[e.criteria[c]] = {{"error", Finite(e.error[c])}, {"keys", e.keys[c]}};
+    j["error_vs_keys"] = {{"variant", e.variant},         {"num_parameters", e.num_parameters},
+                          {"num_keys", e.num_keys},       {"criteria", by},
+                          {"mean_all", Finite(e.mean_all)}, {"truth", d.truth_path}};
+  }
+  if (d.has_evaluation) {
+    const EvaluationReport& r = d.evaluation;
+    json names = json::array(), mean = json::array(), mx = json::array();
+    for (const JointError& e : r.joints)
+      if (e.moving) names.push_back(e.name), mean.push_back(e.mean_deg), mx.push_back(e.max_deg);
+    j["joint_errors"] = {{"anim", d.anim_path},
+                         {"mean_joint_error_deg", r.mean_joint_error_deg},
+                         {"max_joint_error_deg", r.max_joint_error_deg},
+                         {"euler_abs_error_deg", r.euler_abs_error_deg},
+                         {"joints", names},
+                         {"mean_deg", mean},
+                         {"max_deg", mx}};
+  }
+  if (d.has_parameter_cycles) {
+    j["parameter_cycles"] = CycleJson(d.parameter_cycles.analysis);
+    j["parameter_cycles"]["columns"] = d.parameter_cycles.columns;
+    j["parameter_cycles"]["source"] = d.parameter_cycles.source;
+  }
   return j;
 }
 
@@ -183,7 +137,43 @@ void CurveExtrema(const Eigen::VectorXd& v, std::vector<int>* maxima, std::vecto
   }
 }
 
-Result<ReportData> BuildReportData(const ReportCommandOptions& o) {
+namespace {
+
+// The PC cycles (the sidecar's when there is one) and the 10-parameter ones
+// (the sidecar's block, else computed from the params file).
+Status AddCycles(const ReportCommandOptions& o, const AnalysisModel& m, ReportData* d) {
+  const std::string cycles_path = o.cycles.empty() ? CyclesPath(o.model) : o.cycles;
+  std::error_code ec;
+  if (!o.cycles.empty() || fs::exists(cycles_path, ec)) {
+    KEYANIM_ASSIGN_OR_RETURN(CycleFile f, LoadCycleFile(cycles_path));
+    d->cycles = std::move(f.pcs), d->has_cycles = true;
+    if (f.has_parameters) d->parameter_cycles = std::move(f.parameters);
+    d->has_parameter_cycles = f.has_parameters;
+  } else {
+    Result<CycleAnalysis> a = AnalyzeCycles(
+        m.trajectories, m.filtered_trajectories.size() ? m.filtered_trajectories : m.trajectories,
+        d->fps);
+    if (a.ok())
+      d->cycles = std::move(*a), d->has_cycles = true;
+    else
+      d->cycles_note = a.status().message();
+  }
+  if (d->has_parameter_cycles) return Status::Ok();
+  const std::string params = ResolveParamsPath(o.model, o.params);
+  if (params.empty()) return Status::Ok();
+  Result<ParameterCycles> p = ParameterCyclesOf(params, m, d->fps);
+  if (p.ok())
+    d->parameter_cycles = std::move(*p), d->has_parameter_cycles = true;
+  else
+    d->parameter_note = "No 10-parameter cycles: " + p.status().message();
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<ReportData> BuildReportData(const ReportCommandOptions& options) {
+  ReportCommandOptions o = options;
+  report::ApplyRunRecord(&o);
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel m, LoadAnalysisModel(o.model));
   ReportData d;
   d.model_path = o.model;
@@ -198,26 +188,24 @@ Result<ReportData> BuildReportData(const ReportCommandOptions& o) {
   d.maxima.resize(c), d.minima.resize(c);
   for (int k = 0; k < c; ++k) CurveExtrema(ext.col(k), &d.maxima[k], &d.minima[k]);
   const int nk = std::min(o.num_keys, m.num_frames);
-  if (Result<ConditionSearchResult> cr = SelectKeysByCondition(m.trajectories, nk); cr.ok())
+  ConditionSearchOptions co;
+  KEYANIM_ASSIGN_OR_RETURN(co.model.variant,
+                           ParseKeyModelVariant(o.variant.empty() ? kDefaultVariant : o.variant));
+  const Eigen::MatrixXd& p = m.KeyProjections(o.fourier);
+  if (Result<ConditionSearchResult> cr = SelectKeysByCondition(p, nk, co); cr.ok())
     d.condition_keys = cr->keys, d.condition = cr->condition;
-  if (Result<SplineKeyResult> sr = SelectKeysBySpline(m.trajectories, nk); sr.ok())
-    d.spline_keys = sr->keys;
+  if (Result<SplineKeyResult> sr = SelectKeysBySpline(p, nk); sr.ok()) d.spline_keys = sr->keys;
+  if (m.num_components() >= 2)
+    if (Result<ClusterFitData> cf = report::ClusterFit(m.trajectories, nk); cf.ok())
+      d.cluster = std::move(*cf), d.has_cluster = true;
   d.keys = o.keys.empty() ? d.condition_keys : o.keys;
   for (int k : d.keys)
     if (k < 0 || k >= m.num_frames)
       return InvalidArgument("report: key " + std::to_string(k) + " is outside the model's " +
                              std::to_string(m.num_frames) + " frames");
-  const std::string cycles_path = o.cycles.empty() ? CyclesPath(o.model) : o.cycles;
+  KEYANIM_RETURN_IF_ERROR(AddCycles(o, m, &d));
+  KEYANIM_RETURN_IF_ERROR(report::AddTruthSections(o, m, &d));
   std::error_code ec;
-  if (!o.cycles.empty() || fs::exists(cycles_path, ec)) {
-    KEYANIM_ASSIGN_OR_RETURN(d.cycles, LoadCycles(cycles_path));
-    d.has_cycles = true;
-  } else if (Result<CycleAnalysis> a = AnalyzeCycles(
-                 m.trajectories,
-                 m.filtered_trajectories.size() ? m.filtered_trajectories : m.trajectories, d.fps);
-             a.ok()) {
-    d.cycles = std::move(*a), d.has_cycles = true;
-  }
   fs::path folder = m.source_folder;
   if (fs::is_directory(folder / "silhouettes", ec)) folder /= "silhouettes";
   const int step =
@@ -262,12 +250,6 @@ window.addEventListener('load', function () {
 });
 </script>)";
 
-std::string ListText(const std::vector<int>& v) {
-  std::string s;
-  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
-  return s.empty() ? "none" : s;
-}
-
 std::string TrajectoryPlots(const ReportData& d, int* plots) {
   std::string o;
   const std::vector<double> x = Frames(d.num_frames);
@@ -290,7 +272,9 @@ std::string TrajectoryPlots(const ReportData& d, int* plots) {
 }
 
 std::string CyclePlots(const ReportData& d, int* plots) {
-  if (!d.has_cycles) return "<p class=\"note\">No complete cycle found.</p>\n";
+  if (!d.has_cycles)
+    return "<p class=\"note\">No gait cycle found: " +
+           Escape(d.cycles_note.empty() ? "no complete cycle" : d.cycles_note) + ".</p>\n";
   const CycleAnalysis& c = d.cycles;
   std::ostringstream o;
   o << "<p>Period <b>" << Num(c.period.period) << " frames</b>";
@@ -365,7 +349,15 @@ Result<std::string> RenderReportHtml(const ReportData& d) {
                  {{"trajectory", Col(d.raw, 0), Col(d.raw, 1), "#aaa"}}, ck, {});
     ++plots;
   }
-  body << "<h2>Gait cycles (fig. 5.7-5.8)</h2>\n" << CyclePlots(d, &plots);
+  body << "<h2>Spline fit and clusters of the control points (fig. 5.5)</h2>\n"
+       << report::ClusterSection(d, &plots);
+  body << "<h2>Error against the number of keys (fig. 4.14)</h2>\n"
+       << report::KeyCountSection(d, &plots);
+  body << "<h2>Per-joint error of the prediction against the ground truth</h2>\n"
+       << report::JointErrorSection(d, &plots);
+  body << "<h2>Gait cycles of the PC trajectories (fig. 5.7-5.8)</h2>\n" << CyclePlots(d, &plots);
+  body << "<h2>Gait cycles of the predicted poses (10 parameters)</h2>\n"
+       << report::ParameterCycleSection(d, &plots);
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>keyanim report"
     << "</title>\n<style>" << kStyle << "</style></head>\n<body data-plots=\"" << plots << "\">\n"
     << body.str() << "<script type=\"application/json\" id=\"report-data\">" << DataJson(d).dump()

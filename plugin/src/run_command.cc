@@ -9,6 +9,7 @@
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
 #include "keyanim/model/key_model.h"
+#include "keyanim/plugin/cycles_command.h"
 #include "keyanim/plugin/predict_command.h"
 #include "keyanim/plugin/progress.h"
 #include "keyanim/plugin/report_command.h"
@@ -50,6 +51,43 @@ std::string KeysJson(const std::vector<int>& keys, const std::string& criterion,
   j["keys"] = keys;
   j["condition_number"] = condition;
   return j.dump(1) + "\n";
+}
+
+// DIR/run.json: how the folder was made, so `keyanim report DIR/model.json`
+// finds the rig, the ground truth and the variant without flags. Paths absolute.
+std::string RunRecordJson(const RunCommandOptions& o) {
+  auto abs = [](const std::string& p) {
+    std::error_code ec;
+    return p.empty() ? p : fs::absolute(p, ec).lexically_normal().string();
+  };
+  nlohmann::json j = {{"format", "keyanim.run"},
+                      {"version", 1},
+                      {"video", abs(o.video)},
+                      {"rig", abs(o.rig)},
+                      {"poses", abs(o.poses)},
+                      {"poses_animation", o.poses_animation},
+                      {"frame_map", abs(o.frame_map)},
+                      {"num_keys", o.num_keys},
+                      {"criterion", o.criterion},
+                      {"variant", o.variant},
+                      {"blend", o.blend},
+                      {"fourier", o.fourier}};
+  return j.dump(1) + "\n";
+}
+
+// DIR/model.json.cycles.json with the 10-parameter block when poses were
+// predicted; a clip without two cycles (the 12-frame sample) gets a note.
+void WriteRunCycles(const RunCommandOptions& o) {
+  CyclesCommandOptions co;
+  co.model = (fs::path(o.out_dir) / "model.json").string();
+  co.quiet = true;
+  if (!o.poses.empty()) co.params = (fs::path(o.out_dir) / "animation.params.json").string();
+  Result<CycleAnalysis> a = RunCycles(co);
+  if (o.quiet) return;
+  if (a.ok())
+    std::printf("wrote %s (period %.2f frames)\n", CyclesPath(co.model).c_str(), a->period.period);
+  else
+    std::printf("no gait cycles: %s\n", a.status().message().c_str());
 }
 
 Result<ModelInput> Analyse(const RunCommandOptions& o, int* frames) {
@@ -100,6 +138,10 @@ Status RunRun(const RunCommandOptions& o) {
   if (ec) return IoError(o.out_dir + ": cannot create the output folder: " + ec.message());
   int frames = 0;
   KEYANIM_ASSIGN_OR_RETURN(ModelInput model, Analyse(o, &frames));
+  KEYANIM_RETURN_IF_ERROR(
+      WriteFileAtomic((fs::path(o.out_dir) / "run.json").string(), RunRecordJson(o)));
+  std::error_code stale;  // an earlier run's sidecar would describe other poses
+  fs::remove(CyclesPath((fs::path(o.out_dir) / "model.json").string()), stale);
   ConditionSearchOptions co;
   KEYANIM_ASSIGN_OR_RETURN(co.model.variant, ParseKeyModelVariant(o.variant));
   Result<ConditionSearchResult> found = SelectKeysByCondition(model.projections, o.num_keys, co);
@@ -126,6 +168,7 @@ Status RunRun(const RunCommandOptions& o) {
         "frames %s (frame numbers = video frames), save it as glTF/FBX, then run again with "
         "--poses <that file>.\n",
         path.c_str(), FormatKeys(keys).c_str());
+    WriteRunCycles(o);
     return WriteRunReport(o, keys);
   }
   KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses,
@@ -143,6 +186,7 @@ Status RunRun(const RunCommandOptions& o) {
                                                built, poses, po, &written));
   if (!o.quiet)
     for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());
+  WriteRunCycles(o);
   return WriteRunReport(o, keys);
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace keyanim {
@@ -12,6 +13,7 @@ Status PeriodOptions::Validate() const {
   if (!(max_fraction > 0 && max_fraction <= 1))
     return InvalidArgument("period options: max fraction must be in (0, 1]");
   if (!(tolerance >= 0)) return InvalidArgument("period options: tolerance must be >= 0");
+  if (!(max_difference > 0)) return InvalidArgument("period options: max difference must be > 0");
   return Status::Ok();
 }
 
@@ -62,6 +64,15 @@ Result<PeriodEstimate> EstimatePeriod(const Eigen::MatrixXd& x, const PeriodOpti
     pick = min_lag;
     for (int lag = min_lag; lag <= max_lag; ++lag)
       if (d(lag) < d(pick)) pick = lag;
+  }
+  if (d(pick) > options.max_difference) {
+    char b[200];
+    std::snprintf(b, sizeof(b),
+                  "period: no repeating motion in %d frames: at the best lag (%d frames) frames "
+                  "differ by d = %.2f > %.2f (1 = unrelated frames); the clip may hold less than "
+                  "two cycles",
+                  n, pick, d(pick), options.max_difference);
+    return FailedPrecondition(b);
   }
   est.lag = pick;
   est.period = pick;
@@ -185,7 +196,17 @@ Result<CycleAnalysis> AnalyzeCycles(const Eigen::MatrixXd& trajectories,
                    : static_cast<int>(trajectories.cols());
   a.fps = fps;
   const Eigen::MatrixXd x = trajectories.leftCols(a.num_dims);
-  KEYANIM_ASSIGN_OR_RETURN(a.period, EstimatePeriod(x, options.period));
+  if (options.standardize_period) {
+    Eigen::MatrixXd z = x.rowwise() - x.colwise().mean();
+    for (Eigen::Index c = 0; c < z.cols(); ++c) {
+      const double sd = std::sqrt(z.col(c).squaredNorm() / std::max<Eigen::Index>(1, z.rows()));
+      // A constant column (e.g. a weight the variant pins) carries no period.
+      z.col(c) = sd > 1e-12 ? Eigen::VectorXd(z.col(c) / sd) : Eigen::VectorXd::Zero(z.rows());
+    }
+    KEYANIM_ASSIGN_OR_RETURN(a.period, EstimatePeriod(z, options.period));
+  } else {
+    KEYANIM_ASSIGN_OR_RETURN(a.period, EstimatePeriod(x, options.period));
+  }
   const double period = a.period.period;
   a.starts = FindStarts(locate.col(0), period, options.search_fraction);
   for (size_t i = 0; i < a.starts.size(); ++i) {

@@ -41,17 +41,12 @@ Eigen::VectorXd ToVector(const json& a) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-}  // namespace
 
-std::string CyclesPath(const std::string& model_path) { return model_path + ".cycles.json"; }
-
-std::string CyclesToJson(const CycleAnalysis& a, const std::string& model_path) {
+// The analysis's keys (shared by the top level and "parameters").
+json AnalysisJson(const CycleAnalysis& a) {
   json cycles = json::array();
   for (const auto& c : a.cycles) cycles.push_back(Rows(c));
-  json j = {
-      {"format", kFormat},
-      {"version", kVersion},
-      {"model", model_path},
+  return {
       {"num_frames", a.num_frames},
       {"num_dims", a.num_dims},
       {"fps", a.fps},
@@ -76,54 +71,100 @@ std::string CyclesToJson(const CycleAnalysis& a, const std::string& model_path) 
         {"r2", a.dynamics.r2},
         {"num_pairs", a.dynamics.num_pairs}}},
   };
+}
+
+// Throws json exceptions (or runtime_error) on a malformed block.
+CycleAnalysis ParseAnalysis(const json& j) {
+  CycleAnalysis a;
+  a.num_frames = j.at("num_frames").get<int>();
+  a.num_dims = j.at("num_dims").get<int>();
+  a.fps = j.at("fps").get<double>();
+  a.period.period = j.at("period_frames").get<double>();
+  a.period.lag = j.at("period_lag").get<int>();
+  a.period.difference = ToVector(j.at("difference"));
+  a.starts = j.at("starts").get<std::vector<int>>();
+  a.ends = j.at("ends").get<std::vector<double>>();
+  a.length = j.at("length").get<int>();
+  const Eigen::Index d = a.num_dims;
+  for (const auto& c : j.at("cycles")) a.cycles.push_back(ToMatrix(c, d));
+  a.mean = ToMatrix(j.at("mean"), d);
+  a.stddev = ToMatrix(j.at("stddev"), d);
+  a.velocity_mean = ToMatrix(j.at("velocity_mean"), d);
+  a.velocity_stddev = ToMatrix(j.at("velocity_stddev"), d);
+  a.position_residual_cov = ToMatrix(j.at("position_residual_cov"), d);
+  a.velocity_residual_cov = ToMatrix(j.at("velocity_residual_cov"), d);
+  const json& dyn = j.at("dynamics");
+  a.dynamics.a = ToMatrix(dyn.at("a"), d);
+  a.dynamics.b = ToVector(dyn.at("b"));
+  a.dynamics.noise_cov = ToMatrix(dyn.at("noise_cov"), d);
+  a.dynamics.r2 = dyn.at("r2").get<double>();
+  a.dynamics.num_pairs = dyn.at("num_pairs").get<int>();
+  return a;
+}
+
+Status CheckAnalysis(const CycleAnalysis& a, const std::string& path, const std::string& what) {
+  if (a.length < 2 || a.mean.rows() != a.length || a.cycles.empty() ||
+      a.ends.size() != a.cycles.size() || a.starts.size() < a.cycles.size())
+    return DataLoss(path + ": inconsistent cycles file" + what + " (length, cycles, starts)");
+  for (const auto& c : a.cycles)
+    if (c.rows() != a.length)
+      return DataLoss(path + ": a cycle's length differs from 'length'" + what);
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::string CyclesPath(const std::string& model_path) { return model_path + ".cycles.json"; }
+
+std::string CyclesToJson(const CycleAnalysis& a, const std::string& model_path,
+                         const ParameterCycles* parameters) {
+  json j = {{"format", kFormat}, {"version", kVersion}, {"model", model_path}};
+  j.update(AnalysisJson(a));
+  if (parameters) {
+    json p = {{"source", parameters->source}, {"columns", parameters->columns}};
+    p.update(AnalysisJson(parameters->analysis));
+    j["parameters"] = std::move(p);
+  }
   return j.dump(1);
 }
 
-Status SaveCycles(const std::string& path, const CycleAnalysis& a, const std::string& model_path) {
-  return WriteFileAtomic(path, CyclesToJson(a, model_path) + "\n");
+Status SaveCycles(const std::string& path, const CycleAnalysis& a, const std::string& model_path,
+                  const ParameterCycles* parameters) {
+  return WriteFileAtomic(path, CyclesToJson(a, model_path, parameters) + "\n");
 }
 
-Result<CycleAnalysis> LoadCycles(const std::string& path) {
+Result<CycleFile> LoadCycleFile(const std::string& path) {
   KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  CycleAnalysis a;
+  CycleFile f;
   try {
     const json j = json::parse(text);
     if (j.value("format", "") != kFormat)
       return DataLoss(path + ": not a keyanim cycles file (format is not \"keyanim-cycles\")");
     if (j.value("version", 0) != kVersion)
       return DataLoss(path + ": unsupported cycles file version");
-    a.num_frames = j.at("num_frames").get<int>();
-    a.num_dims = j.at("num_dims").get<int>();
-    a.fps = j.at("fps").get<double>();
-    a.period.period = j.at("period_frames").get<double>();
-    a.period.lag = j.at("period_lag").get<int>();
-    a.period.difference = ToVector(j.at("difference"));
-    a.starts = j.at("starts").get<std::vector<int>>();
-    a.ends = j.at("ends").get<std::vector<double>>();
-    a.length = j.at("length").get<int>();
-    const Eigen::Index d = a.num_dims;
-    for (const auto& c : j.at("cycles")) a.cycles.push_back(ToMatrix(c, d));
-    a.mean = ToMatrix(j.at("mean"), d);
-    a.stddev = ToMatrix(j.at("stddev"), d);
-    a.velocity_mean = ToMatrix(j.at("velocity_mean"), d);
-    a.velocity_stddev = ToMatrix(j.at("velocity_stddev"), d);
-    a.position_residual_cov = ToMatrix(j.at("position_residual_cov"), d);
-    a.velocity_residual_cov = ToMatrix(j.at("velocity_residual_cov"), d);
-    const json& dyn = j.at("dynamics");
-    a.dynamics.a = ToMatrix(dyn.at("a"), d);
-    a.dynamics.b = ToVector(dyn.at("b"));
-    a.dynamics.noise_cov = ToMatrix(dyn.at("noise_cov"), d);
-    a.dynamics.r2 = dyn.at("r2").get<double>();
-    a.dynamics.num_pairs = dyn.at("num_pairs").get<int>();
+    f.pcs = ParseAnalysis(j);
+    if (j.contains("parameters")) {
+      const json& p = j.at("parameters");
+      f.has_parameters = true;
+      f.parameters.source = p.value("source", "");
+      f.parameters.columns = p.at("columns").get<std::vector<std::string>>();
+      f.parameters.analysis = ParseAnalysis(p);
+    }
   } catch (const std::exception& e) {
     return DataLoss(path + ": malformed cycles file: " + e.what());
   }
-  if (a.length < 2 || a.mean.rows() != a.length || a.cycles.empty() ||
-      a.ends.size() != a.cycles.size() || a.starts.size() < a.cycles.size())
-    return DataLoss(path + ": inconsistent cycles file (length, cycles, starts)");
-  for (const auto& c : a.cycles)
-    if (c.rows() != a.length) return DataLoss(path + ": a cycle's length differs from 'length'");
-  return a;
+  KEYANIM_RETURN_IF_ERROR(CheckAnalysis(f.pcs, path, ""));
+  if (f.has_parameters) {
+    KEYANIM_RETURN_IF_ERROR(CheckAnalysis(f.parameters.analysis, path, " (parameters)"));
+    if (static_cast<int>(f.parameters.columns.size()) != f.parameters.analysis.num_dims)
+      return DataLoss(path + ": 'parameters.columns' does not match 'parameters.num_dims'");
+  }
+  return f;
+}
+
+Result<CycleAnalysis> LoadCycles(const std::string& path) {
+  KEYANIM_ASSIGN_OR_RETURN(CycleFile f, LoadCycleFile(path));
+  return std::move(f.pcs);
 }
 
 }  // namespace keyanim

@@ -125,4 +125,40 @@ Result<SplineKeyResult> SelectKeysBySpline(const Eigen::MatrixXd& trajectories, 
   return out;
 }
 
+// The same Hermite segments as SplineError, at fractional t (kept separate:
+// SplineError's scalar loop is the search's hot path).
+Result<Eigen::MatrixXd> EvaluateSplineFit(const Eigen::MatrixXd& trajectories,
+                                          std::vector<int> ctrl, int samples_per_frame,
+                                          const SplineKeyOptions& options) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  const int n = static_cast<int>(trajectories.rows());
+  if (ctrl.empty()) return InvalidArgument("spline fit: no control frame");
+  if (samples_per_frame < 1) return InvalidArgument("spline fit: samples per frame must be >= 1");
+  std::sort(ctrl.begin(), ctrl.end());
+  for (size_t i = 0; i < ctrl.size(); ++i)
+    if (ctrl[i] < 0 || ctrl[i] >= n || (i && ctrl[i] == ctrl[i - 1]))
+      return InvalidArgument("spline fit: control frame " + std::to_string(ctrl[i]) +
+                             " is repeated or outside the " + std::to_string(n) + " frames");
+  const int m = std::min<int>(options.num_curves, static_cast<int>(trajectories.cols()));
+  const Eigen::MatrixXd x = trajectories.leftCols(m);
+  const Eigen::MatrixXd v = Velocities(x);
+  const int samples = (n - 1) * samples_per_frame + 1;
+  Eigen::MatrixXd out(samples, m);
+  size_t seg = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double t = static_cast<double>(i) / samples_per_frame;
+    while (seg + 1 < ctrl.size() && t > ctrl[seg + 1]) ++seg;
+    if (t <= ctrl.front() || t >= ctrl.back()) {
+      const int f = t <= ctrl.front() ? ctrl.front() : ctrl.back();
+      out.row(i) = x.row(f) + (t - f) * v.row(f);
+      continue;
+    }
+    const int a = ctrl[seg], b = ctrl[seg + 1];
+    const double h = std::max(1, b - a), u = (t - a) / h, u2 = u * u, u3 = u2 * u;
+    out.row(i) = (2 * u3 - 3 * u2 + 1) * x.row(a) + (u3 - 2 * u2 + u) * h * v.row(a) +
+                 (-2 * u3 + 3 * u2) * x.row(b) + (u3 - u2) * h * v.row(b);
+  }
+  return out;
+}
+
 }  // namespace keyanim

@@ -142,10 +142,33 @@ TEST_F(Report, NumbersBehindThePlots) {
   EXPECT_EQ(Count(*html, "src=\"http"), 0);
   EXPECT_EQ(Count(*html, "<link"), 0);
   EXPECT_EQ(Count(*html, "@import"), 0);
+  // Fig. 5.5: the spline interpolates the trajectories at its control points
+  // (cubic Hermite), and each class's centroid is the mean of its members.
+  ASSERT_TRUE(j.contains("cluster"));
+  const auto& cl = j["cluster"];
+  const std::vector<int> ctrl = cl["control_points"], labels = cl["labels"];
+  const int sp = cl["samples_per_frame"];
+  ASSERT_EQ(labels.size(), ctrl.size());
+  ASSERT_GE(ctrl.size(), 4u);
+  EXPECT_EQ(cl["keys"].size(), 4u);
+  ASSERT_EQ(cl["spline"].size(), 2u);
+  ASSERT_EQ(cl["spline"][0].size(), static_cast<size_t>(39 * sp + 1));
+  for (int f : ctrl)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_NEAR(cl["spline"][k][f * sp].get<double>(), model_.trajectories(f, k), 1e-9)
+          << "frame " << f;
+  for (size_t cls = 0; cls < cl["centroids"][0].size(); ++cls) {
+    double sum = 0;
+    int members = 0;
+    for (size_t i = 0; i < ctrl.size(); ++i)
+      if (labels[i] == static_cast<int>(cls)) sum += model_.trajectories(ctrl[i], 0), ++members;
+    ASSERT_GT(members, 0);
+    EXPECT_NEAR(cl["centroids"][0][cls].get<double>(), sum / members, 1e-9);
+  }
   // One <svg class="plot"> per plot the page announces (energy, 4 PCs, key
-  // plane, 2 mean cycles, cycle plane).
+  // plane, fig. 5.5's two, 2 mean cycles, cycle plane).
   const int plots = Count(*html, "<svg class=\"plot\"");
-  EXPECT_EQ(plots, 1 + c + 1 + 3);
+  EXPECT_EQ(plots, 1 + c + 1 + 2 + 3);
   EXPECT_NE(html->find("data-plots=\"" + std::to_string(plots) + "\""), std::string::npos);
 }
 

@@ -29,6 +29,11 @@ struct PeriodOptions {
   // together. Absolute rather than relative to the deepest: with a fractional
   // period a multiple can be several times deeper than the period itself.
   double tolerance = 0.1;
+  // No period when the picked lag's d(T) exceeds this: frames one "period"
+  // apart must be clearly more alike than unrelated frames (d = 1). A clip of
+  // one cycle (the bundled 12-frame plate) has no lag below 1 in the range
+  // searched, and without this rule reported the range's edge as a period.
+  double max_difference = 0.5;
   Status Validate() const;
 };
 
@@ -43,7 +48,8 @@ struct PeriodEstimate {
 // trajectories this is the silhouettes' image-space distance). Errors:
 // InvalidArgument when max_fraction * n < min_period (too few frames for the
 // periods searched), no column, non-finite values; FailedPrecondition for a
-// constant signal.
+// constant signal, and "no repeating motion" when d at the picked lag exceeds
+// max_difference.
 Result<PeriodEstimate> EstimatePeriod(const Eigen::MatrixXd& x, const PeriodOptions& options = {});
 
 struct CycleOptions {
@@ -57,6 +63,10 @@ struct CycleOptions {
   double search_fraction = 0.25;
   // Ridge weight of the dynamics fit, relative to the mean squared velocity.
   double ridge = 1e-6;
+  // Estimate the period on the columns scaled to unit variance (constant
+  // columns left out), for columns in different units (the 10 parameters:
+  // rig units, degrees, weights); the statistics stay in the columns' units.
+  bool standardize_period = false;
   Status Validate() const;
 };
 
@@ -106,12 +116,49 @@ Result<CycleAnalysis> AnalyzeCycles(const Eigen::MatrixXd& trajectories,
 // the end itself is the next cycle's phase 0). Rows outside are clamped.
 Eigen::MatrixXd ResampleSpan(const Eigen::MatrixXd& x, double begin, double end, int length);
 
-// Sidecar file MODEL.cycles.json (docs/formats.md "cycles file").
+// The same statistics for the predicted poses in the study's 10-parameter form
+// (anim/ten_parameters.h; issue 6: "for the predicted poses"): the n x (6 + nc)
+// rows of OUT.params.json, pelvis tx, ty, tz (rig units), rx, ry, rz (degrees,
+// unwrapped over time so a ±180° crossing is no jump) and the nc key weights.
+struct ParameterCycles {
+  std::string source;                // the params file
+  std::vector<std::string> columns;  // "tx", …, "rz_deg", "w_key<frame>"
+  CycleAnalysis analysis;            // d = 6 + nc columns, in the parameters' units
+};
+
+// Unwraps the degree columns `cols` of `x` over its rows: each row's value is
+// shifted by a multiple of 360 to lie within 180 of the previous row's.
+Eigen::MatrixXd UnwrapDegreeColumns(const Eigen::MatrixXd& x, const std::vector<int>& cols);
+
+// `params` n x (6 + nc) (rows = video frames, as TenParameters::params),
+// `key_frames` its nc keys, `locate` as for AnalyzeCycles (the PC1 curve, so
+// phase 0 is the same event as the PC analysis's). The period is estimated on
+// the parameters themselves (standardised columns), independently of the
+// PCA's; options.num_dims is ignored (every column is used).
+// InvalidArgument for a column count not 6 + nc or rows differing from `locate`;
+// otherwise as AnalyzeCycles.
+Result<ParameterCycles> AnalyzeParameterCycles(const Eigen::MatrixXd& params,
+                                               const std::vector<int>& key_frames,
+                                               const Eigen::MatrixXd& locate, double fps,
+                                               const CycleOptions& options = {});
+
+// Sidecar file MODEL.cycles.json (docs/formats.md "cycles file"). The PC
+// analysis at the top level; the 10-parameter one, when given, under
+// "parameters" (the same keys plus "source" and "columns").
 std::string CyclesPath(const std::string& model_path);
-std::string CyclesToJson(const CycleAnalysis& analysis, const std::string& model_path);
+std::string CyclesToJson(const CycleAnalysis& analysis, const std::string& model_path,
+                         const ParameterCycles* parameters = nullptr);
 Status SaveCycles(const std::string& path, const CycleAnalysis& analysis,
-                  const std::string& model_path);
+                  const std::string& model_path, const ParameterCycles* parameters = nullptr);
 // NotFound / DataLoss name the file.
 Result<CycleAnalysis> LoadCycles(const std::string& path);
+
+struct CycleFile {
+  CycleAnalysis pcs;
+  bool has_parameters = false;
+  ParameterCycles parameters;
+};
+// The whole sidecar, with its "parameters" block when present.
+Result<CycleFile> LoadCycleFile(const std::string& path);
 
 }  // namespace keyanim

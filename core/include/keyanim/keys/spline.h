@@ -52,4 +52,15 @@ struct SplineKeyResult {
 Result<SplineKeyResult> SelectKeysBySpline(const Eigen::MatrixXd& trajectories, int num_keys,
                                            const SplineKeyOptions& options = {});
 
+// The fitted curves themselves (for plots, the study's fig. 4.13 and 5.5): the
+// spline above through `control_frames` (distinct frames in [0, n), any order)
+// evaluated at t = i / samples_per_frame, i = 0..(n - 1) * samples_per_frame, for
+// the first min(options.num_curves, m) columns: ((n - 1) s + 1) x m'. At integer
+// t it is the curve whose error SelectKeysBySpline minimises. InvalidArgument for
+// no control frame, one outside [0, n), a repeated one, or samples_per_frame < 1.
+Result<Eigen::MatrixXd> EvaluateSplineFit(const Eigen::MatrixXd& trajectories,
+                                          std::vector<int> control_frames,
+                                          int samples_per_frame = 1,
+                                          const SplineKeyOptions& options = {});
+
 }  // namespace keyanim

@@ -8,6 +8,7 @@
 
 #include "keyanim/base/status.h"
 #include "keyanim/cycles/cycles.h"
+#include "keyanim/model/analysis_model.h"
 
 namespace keyanim {
 
@@ -17,7 +18,11 @@ struct CyclesCommandOptions {
   double fps = 0;         // 0: the model's, else clip.json / the silhouettes' source
   int dims = 8;           // leading components the statistics use (0 = all)
   double min_period = 4;  // frames
-  bool json = false;      // print the summary as JSON
+  // The predicted poses (OUT.params.json of predict / run) whose 10-parameter
+  // cycle statistics go under "parameters"; empty = animation.params.json beside
+  // MODEL when present (keyanim run's folder), else none.
+  std::string params;
+  bool json = false;  // print the summary as JSON
   bool quiet = false;
 };
 
@@ -26,6 +31,20 @@ struct CyclesCommandOptions {
 // or in / above the silhouettes folder; 0 when none is found.
 double ResolveModelFps(const std::string& model_path, double fps);
 
+// The params file for a model: `params` when set, else animation.params.json in
+// the model file's folder when it exists, else "".
+std::string ResolveParamsPath(const std::string& model_path, const std::string& params);
+
+// AnalyzeParameterCycles on a params file, the starts located on the model's
+// (Fourier-filtered when present) first component. InvalidArgument naming the
+// file when its frame count differs from the model's.
+Result<ParameterCycles> ParameterCyclesOf(const std::string& params_path,
+                                          const AnalysisModel& model, double fps,
+                                          const CycleOptions& options = {});
+
+// Writes the sidecar (with the 10-parameter block when a params file is found
+// and has cycles; an explicit `params` that fails is an error, a found one a
+// printed note) and returns the PC analysis.
 Result<CycleAnalysis> RunCycles(const CyclesCommandOptions& options);
 
 struct LoopCommandOptions {
