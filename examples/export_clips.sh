@@ -83,7 +83,7 @@ export_one() {
       >/dev/null 2>>"$PARTIAL/report.err" ||
     { grep -v '^\s*$' "$PARTIAL/report.err" | tail -n 1; return 1; }
   rm -f "$PARTIAL/script.err" "$PARTIAL/report.err"
-  echo "$(awk '{print $1, $2}' "$PARTIAL/evaluation.txt") (keys ${keys//,/ })"
+  echo "$(awk '{printf "%s %.3f", $1, $2}' "$PARTIAL/evaluation.txt") (keys ${keys//,/ })"
 }
 
 shopt -s nullglob
