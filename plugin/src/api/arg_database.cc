@@ -266,7 +266,9 @@ Status ParseFlag(ParseState& s, size_t* i) {
   }
   const FlagSpec* flag = s.syntax.FindFlag(name);
   if (flag == nullptr) return InvalidArgument(s.command + ": unknown flag '" + token + "'");
-  const std::string spelled = "-" + flag->long_name;
+  // Errors spell the flag the way this host's users write it: "--count" on
+  // the argv host, "-count" in Maya-style text (for "-c" too: the long name says more).
+  const std::string spelled = (token[1] == '-' ? "--" : "-") + flag->long_name;
   if (!flag->multi_use && s.db.IsFlagSet(flag->long_name)) {
     return InvalidArgument(s.command + ": " + spelled + " given more than once");
   }
