@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <opencv2/core.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
@@ -128,10 +129,18 @@ MaskMoments ComputeMaskMoments(const Image& mask) {
 
 namespace internal {
 
+// A connected component's area and bounding box (inclusive corners).
+struct ComponentStats {
+  int area = 0, x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  int width() const { return x1 - x0 + 1; }
+  int height() const { return y1 - y0 + 1; }
+};
+
 struct Workspace::Buffers {
-  cv::Mat above, below, d3, diff, local;            // subtraction, frame-sized
-  cv::Mat bin, closed, joined;                      // cleaning, frame-sized
-  cv::Mat labels, stats, centroids, keep, holes_in;  // cleaning, region-sized
+  cv::Mat above, below, d3, diff, local;  // subtraction, frame-sized
+  cv::Mat bin, closed, joined;            // cleaning, frame-sized
+  cv::Mat labels, keep, holes_in;         // cleaning, region-sized
+  std::vector<ComponentStats> stats;      // per label of `labels`
 };
 Workspace::Workspace() : buffers_(std::make_unique<Buffers>()) {}
 Workspace::~Workspace() = default;
@@ -139,6 +148,31 @@ Workspace::Workspace(Workspace&&) noexcept = default;
 Workspace& Workspace::operator=(Workspace&&) noexcept = default;
 
 }  // namespace internal
+
+namespace {
+
+// cv::connectedComponentsWithStats without its statistics pass, which
+// costs ~10x the labelling itself (per-pixel calls, double centroids):
+// the same labelling algorithm (so the same label numbers), then area and
+// box from one loop over the labels. Returns the label count (background 0).
+int Label(const cv::Mat& bin, int connectivity, internal::Workspace::Buffers& b) {
+  const int n = cv::connectedComponents(bin, b.labels, connectivity, CV_32S);
+  b.stats.assign(n, internal::ComponentStats{0, bin.cols, bin.rows, -1, -1});
+  internal::ComponentStats* st = b.stats.data();
+  for (int y = 0; y < b.labels.rows; ++y) {
+    const int* l = b.labels.ptr<int>(y);
+    for (int x = 0; x < b.labels.cols; ++x) {
+      if (!l[x]) continue;
+      internal::ComponentStats& c = st[l[x]];
+      ++c.area;
+      c.x0 = std::min(c.x0, x), c.x1 = std::max(c.x1, x);
+      c.y0 = std::min(c.y0, y), c.y1 = std::max(c.y1, y);
+    }
+  }
+  return n;
+}
+
+}  // namespace
 
 namespace {
 
@@ -154,15 +188,13 @@ void FillHolesAndMeasure(const cv::Mat& keep_in, const cv::Rect& h, double max_h
   // Holes: background components (4-connected, the dual of 8-connected
   // foreground) that do not touch h's edge.
   cv::bitwise_not(keep, b.holes_in);
-  const int nh = cv::connectedComponentsWithStats(b.holes_in, b.labels, b.stats, b.centroids, 4,
-                                                  CV_32S);
+  const int nh = Label(b.holes_in, 4, b);
   const double max_hole = max_hole_fraction * area;
   std::vector<uint8_t> fill(nh, 0);
   for (int i = 1; i < nh; ++i) {
-    const int x = b.stats.at<int>(i, cv::CC_STAT_LEFT), y = b.stats.at<int>(i, cv::CC_STAT_TOP);
-    const int w = b.stats.at<int>(i, cv::CC_STAT_WIDTH), hh = b.stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    const bool edge = x == 0 || y == 0 || x + w == h.width || y + hh == h.height;
-    fill[i] = !edge && b.stats.at<int>(i, cv::CC_STAT_AREA) <= max_hole;
+    const internal::ComponentStats& c = b.stats[i];
+    const bool edge = c.x0 == 0 || c.y0 == 0 || c.x1 + 1 == h.width || c.y1 + 1 == h.height;
+    fill[i] = !edge && c.area <= max_hole;
   }
   MaskMoments& m = out->moments;
   int x0 = h.width, y0 = h.height, x1 = -1, y1 = -1;
@@ -190,11 +222,24 @@ void FillHolesAndMeasure(const cv::Mat& keep_in, const cv::Rect& h, double max_h
 // something outside r, or reaching out of it, could be as large.
 bool CleanInRegion(const cv::Mat& bin, const cv::Mat& joined, int64_t total, const cv::Rect& r,
                    double max_hole_fraction, internal::Workspace::Buffers& b, CleanedMask* out) {
-  const int n = cv::connectedComponentsWithStats(joined(r), b.labels, b.stats, b.centroids, 8,
-                                                 CV_32S);
+  const int n = Label(joined(r), 8, b);
   const bool full = r.width == bin.cols && r.height == bin.rows;
   if (n <= 1) return full || total == 0;
-  auto stat = [&](int i, int what) { return b.stats.at<int>(i, what); };
+  auto stat = [&](int i, int what) {
+    const internal::ComponentStats& c = b.stats[i];
+    switch (what) {
+      case cv::CC_STAT_LEFT:
+        return c.x0;
+      case cv::CC_STAT_TOP:
+        return c.y0;
+      case cv::CC_STAT_WIDTH:
+        return c.width();
+      case cv::CC_STAT_HEIGHT:
+        return c.height();
+      default:
+        return c.area;
+    }
+  };
   int best = 1;
   bool tie = false;
   int64_t inside = 0;
@@ -297,8 +342,22 @@ void Difference(const Image& frame, const internal::Subtractor& s, cv::Mat* diff
   const uint8_t* hi = s.hi.data.data();
   uint8_t* d = diff->ptr<uint8_t>(0);
   const size_t n = static_cast<size_t>(frame.width) * frame.height;
-  // One pass, no 3-channel temporaries: 0 inside the range.
-  for (size_t i = 0; i < n; ++i, f += 3, lo += 3, hi += 3) {
+  // One pass, no 3-channel temporaries: 0 inside the range. Saturating
+  // differences: max(f - hi, lo - f, 0) per channel is exactly the scalar rule.
+  size_t i = 0;
+#if CV_SIMD
+  constexpr size_t kLanes = cv::v_uint8::nlanes;
+  for (; i + kLanes <= n; i += kLanes, f += 3 * kLanes, lo += 3 * kLanes, hi += 3 * kLanes) {
+    cv::v_uint8 f0, f1, f2, l0, l1, l2, h0, h1, h2;
+    cv::v_load_deinterleave(f, f0, f1, f2);
+    cv::v_load_deinterleave(lo, l0, l1, l2);
+    cv::v_load_deinterleave(hi, h0, h1, h2);
+    const cv::v_uint8 m0 = cv::v_max(f0 - h0, l0 - f0), m1 = cv::v_max(f1 - h1, l1 - f1),
+                      m2 = cv::v_max(f2 - h2, l2 - f2);
+    cv::v_store(d + i, cv::v_max(m0, cv::v_max(m1, m2)));
+  }
+#endif
+  for (; i < n; ++i, f += 3, lo += 3, hi += 3) {
     int m = 0;
     for (int c = 0; c < 3; ++c) m = std::max({m, f[c] - hi[c], lo[c] - f[c]});
     d[i] = static_cast<uint8_t>(m);
@@ -336,8 +395,17 @@ void Threshold(const cv::Mat& diff, const Image& threshold, cv::Mat* local, Imag
   const uint8_t* m = local->ptr<uint8_t>(0);
   const uint8_t* t = threshold.data.data();
   uint8_t* out = mask->data.data();
-  for (size_t i = 0; i < mask->data.size(); ++i)
-    out[i] = d[i] > t[i] && 2 * d[i] >= m[i] ? 255 : 0;
+  const size_t n = mask->data.size();
+  size_t i = 0;
+#if CV_SIMD
+  // 2 * d saturated at 255 is >= m exactly when 2 * d is (m <= 255).
+  constexpr size_t kLanes = cv::v_uint8::nlanes;
+  for (; i + kLanes <= n; i += kLanes) {
+    const cv::v_uint8 dv = cv::v_load(d + i);
+    cv::v_store(out + i, (dv > cv::v_load(t + i)) & ((dv + dv) >= cv::v_load(m + i)));
+  }
+#endif
+  for (; i < n; ++i) out[i] = d[i] > t[i] && 2 * d[i] >= m[i] ? 255 : 0;
 }
 
 }  // namespace
