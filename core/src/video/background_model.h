@@ -28,6 +28,21 @@ class Workspace {
   std::unique_ptr<Buffers> buffers_;
 };
 
+// EstimateTranslation over a clip's consecutive frames: Next(frame) is
+// EstimateTranslation(previous frame, frame), exactly, with each frame's
+// derivative images computed once and the scratch matrices reused. The
+// first frame gives {0, 0, 0}.
+class TranslationTracker {
+ public:
+  TranslationTracker();
+  ~TranslationTracker();
+  Result<Translation> Next(const Image& frame);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
 // A rectangle of frame pixels [x, x + width) x [y, y + height).
 struct PixelBox {
   int x = 0, y = 0, width = 0, height = 0;

@@ -27,17 +27,6 @@ Image FromMat(const cv::Mat& m) {
   return im;
 }
 
-cv::Mat GreyFloat(const Image& im) {
-  cv::Mat grey, f;
-  if (im.channels == 1) {
-    grey = View(im);
-  } else {
-    cv::cvtColor(View(im), grey, im.channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
-  }
-  grey.convertTo(f, CV_32F);
-  return f;
-}
-
 double WeightedMedian(std::vector<std::pair<double, double>> v) {
   std::sort(v.begin(), v.end());
   double total = 0, acc = 0;
@@ -47,15 +36,20 @@ double WeightedMedian(std::vector<std::pair<double, double>> v) {
   return v.empty() ? 0 : v.back().first;
 }
 
-// Per-tile phase correlation of the derivative images; see EstimateTranslation.
-Result<Translation> TiledShift(const cv::Mat dx[2], const cv::Mat dy[2]) {
-  const int w = dx[0].cols, h = dx[0].rows;
+// The tile grid of TiledShift for w x h derivative images.
+cv::Size TileSize(int w, int h) {
   const int nx = w >= 4 * 48 ? 4 : w >= 2 * 48 ? 2 : 1;
   const int ny = h >= 3 * 48 ? 3 : h >= 2 * 48 ? 2 : 1;
-  const cv::Size tile(w / nx, h / ny);
-  cv::Mat window;
-  // The Hann window removes the tile edges, which would pull peaks to zero.
-  cv::createHanningWindow(window, tile, CV_32F);
+  return cv::Size(w / nx, h / ny);
+}
+
+// Per-tile phase correlation of the derivative images; see EstimateTranslation.
+// `window`: the Hann window of TileSize. cv::phaseCorrelate may window its
+// inputs in place, so dx / dy are scratch.
+Result<Translation> TiledShift(const cv::Mat dx[2], const cv::Mat dy[2], const cv::Mat& window) {
+  const int w = dx[0].cols, h = dx[0].rows;
+  const cv::Size tile = TileSize(w, h);
+  const int nx = w / tile.width, ny = h / tile.height;
   std::vector<std::pair<double, double>> xs, ys;
   double response = 0;
   try {
@@ -76,6 +70,75 @@ Result<Translation> TiledShift(const cv::Mat dx[2], const cv::Mat dy[2]) {
 
 }  // namespace
 
+namespace internal {
+
+// One frame's derivative images and the scratch of one estimate, kept from
+// call to call so a clip's frames neither recompute the previous frame's
+// derivatives nor allocate (and page-fault) fresh frame-sized matrices.
+struct TranslationTracker::State {
+  cv::Mat grey, grey_f, blurred;
+  cv::Mat dx[2], dy[2];      // [0] the previous frame, [1] the current one
+  cv::Mat wdx[2], wdy[2];    // scratch copies handed to phaseCorrelate
+  cv::Mat moved[2], window;  // round 2; the Hann window of the tiles
+  bool has_previous = false;
+
+  void Derivatives(const Image& im, int slot) {
+    if (im.channels == 1) {
+      View(im).convertTo(grey_f, CV_32F);
+    } else {
+      cv::cvtColor(View(im), grey, im.channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+      grey.convertTo(grey_f, CV_32F);
+    }
+    cv::GaussianBlur(grey_f, blurred, cv::Size(0, 0), 0.7);
+    cv::Sobel(blurred, dx[slot], CV_32F, 1, 0);
+    cv::Sobel(blurred, dy[slot], CV_32F, 0, 1);
+  }
+
+  // EstimateTranslation from slot 0 to slot 1.
+  Result<Translation> Estimate() {
+    const cv::Size tile = TileSize(dx[0].cols, dx[0].rows);
+    if (window.size() != tile) {
+      // The Hann window removes the tile edges, which would pull peaks to zero.
+      cv::createHanningWindow(window, tile, CV_32F);
+    }
+    for (int i = 0; i < 2; ++i) dx[i].copyTo(wdx[i]), dy[i].copyTo(wdy[i]);
+    // Two rounds: phaseCorrelate's sub-pixel centroid is biased towards whole
+    // pixels (3.5 px reads as ~3.3), so the second round measures the small
+    // residual after undoing the first estimate, where the bias is negligible.
+    // Round 2 sees the images as round 1 left them (phaseCorrelate windows
+    // its inputs in place when the tile is a DFT size), as it always has.
+    KEYANIM_ASSIGN_OR_RETURN(Translation t, TiledShift(wdx, wdy, window));
+    const cv::Matx23d undo(1, 0, t.dx, 0, 1, t.dy);
+    cv::warpAffine(wdx[1], moved[0], undo, wdx[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                   cv::BORDER_REPLICATE);
+    cv::warpAffine(wdy[1], moved[1], undo, wdy[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                   cv::BORDER_REPLICATE);
+    const cv::Mat rdx[2] = {wdx[0], moved[0]}, rdy[2] = {wdy[0], moved[1]};
+    KEYANIM_ASSIGN_OR_RETURN(Translation r, TiledShift(rdx, rdy, window));
+    return Translation{t.dx + r.dx, t.dy + r.dy, t.response};
+  }
+};
+
+TranslationTracker::TranslationTracker() : state_(std::make_unique<State>()) {}
+TranslationTracker::~TranslationTracker() = default;
+
+Result<Translation> TranslationTracker::Next(const Image& frame) {
+  State& s = *state_;
+  if (!s.has_previous) {
+    s.Derivatives(frame, 0);
+    s.has_previous = true;
+    return Translation{0, 0, 0};
+  }
+  if (frame.width != s.dx[0].cols || frame.height != s.dx[0].rows)
+    return InvalidArgument("TranslationTracker: frame size changed");
+  s.Derivatives(frame, 1);
+  Result<Translation> t = s.Estimate();
+  std::swap(s.dx[0], s.dx[1]), std::swap(s.dy[0], s.dy[1]);
+  return t;
+}
+
+}  // namespace internal
+
 Result<Translation> EstimateTranslation(const Image& from, const Image& to) {
   if (from.width != to.width || from.height != to.height || from.empty())
     return InvalidArgument("EstimateTranslation: images of different sizes (" +
@@ -87,26 +150,9 @@ Result<Translation> EstimateTranslation(const Image& from, const Image& to) {
   // Instead: tiles (the animal spoils only a few), x from the correlation of
   // the x-derivatives and y from the y-derivatives (a tile without texture
   // along an axis has a weak peak on it), and the response-weighted median.
-  cv::Mat g[2], dx[2], dy[2];
-  const Image* im[2] = {&from, &to};
-  for (int i = 0; i < 2; ++i) {
-    cv::GaussianBlur(GreyFloat(*im[i]), g[i], cv::Size(0, 0), 0.7);
-    cv::Sobel(g[i], dx[i], CV_32F, 1, 0);
-    cv::Sobel(g[i], dy[i], CV_32F, 0, 1);
-  }
-  // Two rounds: phaseCorrelate's sub-pixel centroid is biased towards whole
-  // pixels (3.5 px reads as ~3.3), so the second round measures the small
-  // residual after undoing the first estimate, where the bias is negligible.
-  KEYANIM_ASSIGN_OR_RETURN(Translation t, TiledShift(dx, dy));
-  const cv::Matx23d undo(1, 0, t.dx, 0, 1, t.dy);
-  cv::Mat back[2] = {dx[0], dy[0]}, moved[2] = {cv::Mat(), cv::Mat()};
-  cv::warpAffine(dx[1], moved[0], undo, dx[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_REPLICATE);
-  cv::warpAffine(dy[1], moved[1], undo, dy[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_REPLICATE);
-  const cv::Mat rdx[2] = {back[0], moved[0]}, rdy[2] = {back[1], moved[1]};
-  KEYANIM_ASSIGN_OR_RETURN(Translation r, TiledShift(rdx, rdy));
-  return Translation{t.dx + r.dx, t.dy + r.dy, t.response};
+  internal::TranslationTracker tracker;
+  KEYANIM_RETURN_IF_ERROR(tracker.Next(from).status());
+  return tracker.Next(to);
 }
 
 MaskMoments ComputeMaskMoments(const Image& mask) {

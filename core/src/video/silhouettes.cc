@@ -109,25 +109,20 @@ std::string SiblingBackground(const std::string& input) {
 // evenly spread samples for the background, and the frame cache.
 Status Scan(FrameSource& src, bool track, Plan* plan, FrameSampler* sampler,
             const ProgressFn& progress, double share) {
-  Image frame, previous;
+  Image frame;
   Offset camera{0, 0};
+  internal::TranslationTracker tracker;
   for (int i = 0;; ++i) {
     KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
     if (!got) break;
     if (track) {
-      if (i > 0) {
-        KEYANIM_ASSIGN_OR_RETURN(Translation t, EstimateTranslation(previous, frame));
-        // Background content moved by t: the frame origin moved by -t.
-        camera = {camera[0] - t.dx, camera[1] - t.dy};
-      }
+      KEYANIM_ASSIGN_OR_RETURN(Translation t, tracker.Next(frame));
+      // Background content moved by t: the frame origin moved by -t.
+      camera = {camera[0] - t.dx, camera[1] - t.dy};
       plan->offsets.push_back(camera);
-      std::swap(previous, frame);
-      sampler->Add(i, previous);
-      plan->cache.Add(previous);
-    } else {
-      sampler->Add(i, frame);
-      plan->cache.Add(frame);
     }
+    sampler->Add(i, frame);
+    plan->cache.Add(frame);
     Report(progress, share * Fraction(src, i + 1), "silhouettes: scanning");
   }
   return Status::Ok();
