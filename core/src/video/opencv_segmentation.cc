@@ -508,7 +508,15 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
     Threshold(diffs[k], first.threshold, &b.local, &raw);
     const CleanedMask c = CleanMaskNear(raw, max_hole_fraction, around, &ws);
     around = NearBox(c.moments, raw.width, raw.height);
-    cv::dilate(View(FullMask(c, raw.width, raw.height)), near[k], grow);
+    // The dilation is zero but within 3 pixels of the mask's box: dilate
+    // only there (the ROI's neighbours outside it are the mask's zeros).
+    near[k] = cv::Mat::zeros(raw.height, raw.width, CV_8U);
+    if (c.moments.area == 0) continue;
+    const Image full = FullMask(c, raw.width, raw.height);
+    const MaskMoments& m = c.moments;
+    const cv::Rect roi = cv::Rect(m.box_x - 3, m.box_y - 3, m.box_width + 6, m.box_height + 6) &
+                         cv::Rect(0, 0, raw.width, raw.height);
+    cv::dilate(View(full)(roi), near[k](roi), grow);
   }
   std::vector<uint8_t> v(frames.size());
   for (size_t i = 0; i < px; ++i) {
@@ -517,8 +525,15 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
       if (!near[k].data[i]) v[count++] = diffs[k].data[i];
     if (count < kMinSamples) continue;
     const size_t at = static_cast<size_t>(kPercentile * (count - 1));
-    std::nth_element(v.begin(), v.begin() + at, v.begin() + count);
-    const int t = std::min(kMaxThreshold, v[at] + kMargin);
+    // Most background pixels sit inside their 3x3 range in most frames
+    // (difference 0): more than `at` zeros make the percentile 0.
+    const size_t zeros = static_cast<size_t>(std::count(v.begin(), v.begin() + count, 0));
+    int value = 0;
+    if (zeros <= at) {
+      std::nth_element(v.begin(), v.begin() + at, v.begin() + count);
+      value = v[at];
+    }
+    const int t = std::min(kMaxThreshold, value + kMargin);
     s->threshold.data[i] = static_cast<uint8_t>(std::max<int>(s->threshold.data[i], t));
   }
 }
