@@ -7,7 +7,18 @@
 // ratio = silhouettes_fps / decode_fps. Judge the median aggregate of
 // `ratio` over repetitions:
 //   silhouettes_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true
-// (scripts/bench.sh passes these). Default clips: the bundled plate clip and
+// (scripts/bench.sh passes these).
+//
+// Threads: the decode-only side is the decoder alone, on the calling thread,
+// as fast as it goes. The silhouettes side may use a second thread: every
+// pass over the clip decodes ahead on a producer thread (a bounded queue of
+// a few frames) while the calling thread segments. That is the fair
+// wall-clock comparison for a user: they wait for `keyanim silhouettes` to
+// finish on their machine (2 cores here), so the question is how much longer
+// than just decoding the clip that takes, not how much CPU it burns; the
+// ratio stays <= 1 because the extraction still has to decode every frame.
+//
+// Default clips: the bundled plate clip and
 // every clip of ../shared/data/clips present; or give clip paths after the
 // benchmark flags.
 #include <benchmark/benchmark.h>

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "background_model.h"
+#include "frame_prefetch.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/segmentation.h"
@@ -355,7 +356,11 @@ Status Silhouettes::Validate() const {
 Result<Silhouettes> ExtractSilhouettes(const std::string& input, const SilhouetteOptions& options,
                                        const ProgressFn& progress) {
   KEYANIM_RETURN_IF_ERROR(options.Validate());
-  KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> src, FrameSource::Open(input));
+  KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> opened, FrameSource::Open(input));
+  // Every pass decodes ahead on a second thread while this one segments
+  // (4 frames at most in flight: memory does not grow with the clip).
+  internal::PrefetchSource prefetch(*opened, 4);
+  FrameSource* src = &prefetch;
   Plan plan;
   KEYANIM_RETURN_IF_ERROR(Prepare(*src, input, options, &plan, progress));
   Silhouettes s;

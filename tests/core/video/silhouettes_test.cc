@@ -228,6 +228,46 @@ TEST(BadInput, FramesOfDifferentSizes) {
   EXPECT_NE(second.status().message().find("0001.png"), std::string::npos);
 }
 
+// Frames are decoded ahead on a second thread: an error several frames in
+// still ends the job with the decoder's own message naming that frame.
+TEST(BadInput, MidClipFrameOfAnotherSizeIsNamed) {
+  const std::string clip = testing::TempDir("sil_midsize");
+  fs::create_directories(clip + "/frames");
+  ASSERT_TRUE(WriteImage(clip + "/background.png", Scene(160, 90, 0, 0, false, 0, 0)).ok());
+  for (int i = 0; i < 24; ++i)
+    ASSERT_TRUE(WriteImage(Frame(clip + "/frames", i),
+                           i == 20 ? Image::Zeros(150, 90, 3)
+                                   : Scene(160, 90, 0, 0, true, 40 + 3 * i, 45))
+                    .ok());
+  Result<Silhouettes> s = ExtractSilhouettes(clip + "/frames", {});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().code(), StatusCode::kDataLoss);
+  EXPECT_NE(s.status().message().find("0020.png"), std::string::npos) << s.status().message();
+}
+
+// A clip too long for the frame cache is decoded a second time (the source
+// rewinds under the decode-ahead): the same silhouettes as from the cache.
+TEST(ExtractSilhouettes, SecondDecodeMatchesTheFrameCache) {
+  const std::string frames = testing::TempDir("sil_redecode") + "/frames";
+  fs::create_directories(frames);
+  for (int i = 0; i < 20; ++i)
+    ASSERT_TRUE(WriteImage(Frame(frames, i), Scene(160, 90, 0, 0, true, 30 + 5 * i, 45)).ok());
+  SilhouetteOptions cached, again;
+  again.frame_cache_bytes = 0;
+  int masks = 0;
+  again.on_mask = [&](int i, const Image&) { return i == masks++ ? Status::Ok() : Internal("order"); };
+  Result<Silhouettes> a = ExtractSilhouettes(frames, cached), b = ExtractSilhouettes(frames, again);
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  EXPECT_EQ(masks, 20);
+  ASSERT_EQ(a->size(), 20);
+  ASSERT_EQ(b->size(), 20);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(a->images[i].data, b->images[i].data) << "frame " << i;
+    EXPECT_EQ(a->frames[i].area, b->frames[i].area) << "frame " << i;
+  }
+}
+
 TEST(FrameSource, StreamsTheBundledClipAndRewinds) {
   const std::string path = testing::AssetsDir() + "/clips/horse_breed_gallop_plate/clip.mp4";
   Result<std::unique_ptr<FrameSource>> src = FrameSource::Open(path);
