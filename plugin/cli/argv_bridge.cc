@@ -11,24 +11,6 @@ using plugin::ArgType;
 using plugin::FlagSpec;
 using plugin::Syntax;
 
-const char* TypeName(ArgType type) {
-  switch (type) {
-    case ArgType::kBool:
-      return "";
-    case ArgType::kInt:
-      return "INT";
-    case ArgType::kDouble:
-      return "FLOAT";
-    case ArgType::kString:
-      return "TEXT";
-    case ArgType::kIntList:
-      return "INT,...";
-    case ArgType::kStringList:
-      return "TEXT,...";
-  }
-  return "TEXT";
-}
-
 bool IsList(ArgType type) { return type == ArgType::kIntList || type == ArgType::kStringList; }
 
 // What CLI11 collected, kept as text: ParseArguments does the typed checks so
@@ -55,7 +37,7 @@ void AddFlag(CLI::App* cmd, const FlagSpec& f, Collected* c) {
   }
   c->flags.emplace_back(&f, std::vector<std::string>{});
   CLI::Option* opt = cmd->add_option(OptionNames(f), c->flags.back().second, f.help);
-  opt->type_name(TypeName(f.type));
+  opt->type_name(plugin::ArgTypeName(f.type));
   opt->expected(1);
   if (f.multi_use) opt->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->expected(1, 1);
   if (f.required) opt->required();
@@ -116,7 +98,7 @@ void AddArgvCommands(CLI::App& app, const plugin::Registry& registry, const Argv
     for (const plugin::ArgSpec& a : syntax->args()) {
       collected->args.emplace_back(IsList(a.type), std::vector<std::string>{});
       CLI::Option* opt = cmd->add_option(a.name, collected->args.back().second, a.help);
-      opt->type_name(TypeName(a.type));
+      opt->type_name(plugin::ArgTypeName(a.type));
       if (!IsList(a.type)) opt->expected(1);
       if (a.required) opt->required();
     }

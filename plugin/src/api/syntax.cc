@@ -3,9 +3,8 @@
 #include <sstream>
 
 namespace keyanim::plugin {
-namespace {
 
-const char* TypeWord(ArgType type) {
+const char* ArgTypeName(ArgType type) {
   switch (type) {
     case ArgType::kBool:
       return "";
@@ -22,6 +21,8 @@ const char* TypeWord(ArgType type) {
   }
   return "";
 }
+
+namespace {
 
 std::string FlagNames(const FlagSpec& flag) {
   std::string names;
@@ -78,7 +79,7 @@ std::string Syntax::Usage(const std::string& command_name) const {
   std::ostringstream out;
   out << command_name;
   for (const FlagSpec& flag : flags_) {
-    const std::string word = TypeWord(flag.type);
+    const std::string word = ArgTypeName(flag.type);
     out << (flag.required ? " " : " [") << FlagNames(flag);
     if (!word.empty()) out << " " << word;
     if (!flag.required) out << "]";
@@ -96,7 +97,7 @@ std::string Syntax::Usage(const std::string& command_name) const {
   }
   for (const FlagSpec& flag : flags_) {
     out << "  " << FlagNames(flag);
-    const std::string word = TypeWord(flag.type);
+    const std::string word = ArgTypeName(flag.type);
     if (!word.empty()) out << " " << word;
     out << ": " << flag.help;
     if (!flag.choices.empty()) {

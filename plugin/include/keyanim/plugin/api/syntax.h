@@ -21,6 +21,10 @@ enum class ArgType {
   kStringList,  // the same for strings ("exact,own")
 };
 
+// The word help shows for a value of this type: "INT", "FLOAT", "TEXT",
+// "INT,...", "TEXT,..."; "" for kBool (a flag without a value).
+const char* ArgTypeName(ArgType type);
+
 struct FlagSpec {
   std::string short_name;  // without the dash, e.g. "c"; may be empty
   std::string long_name;   // without dashes, e.g. "count"; never empty; the
