@@ -4,10 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "keyanim/base/file_util.h"
-#include "keyanim/keys/cluster.h"
 #include "keyanim/keys/condition.h"
 #include "keyanim/keys/optimal.h"
-#include "keyanim/keys/spline.h"
+#include "keyanim/keys/select_keys.h"
 #include "keyanim/model/analysis_model.h"
 #include "keyanim/model/key_model.h"
 #include "keyanim/model/pose_matrix.h"
@@ -26,30 +25,12 @@ struct Chosen {
 
 Result<Chosen> Choose(const KeysCommandOptions& o, const Eigen::MatrixXd& p,
                       const Eigen::MatrixXd& ref, const KeyModelOptions& km) {
+  Result<KeyCriterion> criterion = ParseKeyCriterion(o.criterion);
+  if (!criterion.ok()) return criterion.status().WithContext("keys");
+  if (*criterion == KeyCriterion::kOptimal && ref.size() == 0)
+    return InvalidArgument("keys: --criterion optimal needs --reference POSES");
   Chosen c;
-  if (o.criterion == "condition") {
-    ConditionSearchOptions co;
-    co.model = km;
-    KEYANIM_ASSIGN_OR_RETURN(ConditionSearchResult r, SelectKeysByCondition(p, o.count, co));
-    c.keys = r.keys;
-  } else if (o.criterion == "spline") {
-    KEYANIM_ASSIGN_OR_RETURN(SplineKeyResult r, SelectKeysBySpline(p, o.count));
-    c.keys = r.keys;
-  } else if (o.criterion == "cluster") {
-    KEYANIM_ASSIGN_OR_RETURN(ClusterKeyResult r, SelectKeysByCluster(p, o.count));
-    c.keys = r.keys;
-  } else if (o.criterion == "optimal") {
-    if (ref.size() == 0)
-      return InvalidArgument("keys: --criterion optimal needs --reference POSES");
-    ExhaustiveSearchOptions eo;
-    eo.model = km;
-    eo.num_ranked = 1;
-    KEYANIM_ASSIGN_OR_RETURN(ExhaustiveSearchResult r, SearchAllCombinations(p, ref, o.count, eo));
-    c.keys = r.best_by_error[0].keys;
-  } else {
-    return InvalidArgument("keys: unknown criterion '" + o.criterion +
-                           "' (expected condition, spline, cluster or optimal)");
-  }
+  KEYANIM_ASSIGN_OR_RETURN(c.keys, SelectKeys(p, o.count, *criterion, ref, km));
   KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd q, KeyDesignMatrix(p, o.count, km));
   c.condition = ConditionNumber(SelectRows(q, c.keys));
   return c;

@@ -3,10 +3,7 @@
 // keys, kept in the node instead of files).
 #include <fmt/format.h>
 
-#include "keyanim/keys/cluster.h"
-#include "keyanim/keys/condition.h"
-#include "keyanim/keys/optimal.h"
-#include "keyanim/keys/spline.h"
+#include "keyanim/keys/select_keys.h"
 #include "keyanim/model/pose_matrix.h"
 #include "keyanim/plugin/predict_command.h"
 #include "node_member_command.h"
@@ -87,31 +84,16 @@ Result<std::vector<int>> ChooseKeys(const std::string& criterion, const Eigen::M
                                     int count, const std::string& reference) {
   KeyModelOptions km;
   KEYANIM_ASSIGN_OR_RETURN(km.variant, ParseKeyModelVariant(kDefaultVariant));
-  if (criterion == "condition") {
-    ConditionSearchOptions co;
-    co.model = km;
-    KEYANIM_ASSIGN_OR_RETURN(ConditionSearchResult r, SelectKeysByCondition(p, count, co));
-    return r.keys;
+  KEYANIM_ASSIGN_OR_RETURN(KeyCriterion c, ParseKeyCriterion(criterion));
+  Eigen::MatrixXd ref;
+  if (c == KeyCriterion::kOptimal) {
+    if (reference.empty()) return InvalidArgument("-criterion optimal needs -reference POSES");
+    KEYANIM_ASSIGN_OR_RETURN(ref, LoadPoseMatrixCsv(reference));
+    if (ref.rows() != p.rows())
+      return InvalidArgument(
+          fmt::format("{}: {} pose rows, the clip has {} frames", reference, ref.rows(), p.rows()));
   }
-  if (criterion == "spline") {
-    KEYANIM_ASSIGN_OR_RETURN(SplineKeyResult r, SelectKeysBySpline(p, count));
-    return r.keys;
-  }
-  if (criterion == "cluster") {
-    KEYANIM_ASSIGN_OR_RETURN(ClusterKeyResult r, SelectKeysByCluster(p, count));
-    return r.keys;
-  }
-  // optimal: the least error against a reference (keys --criterion optimal).
-  if (reference.empty()) return InvalidArgument("-criterion optimal needs -reference POSES");
-  KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd ref, LoadPoseMatrixCsv(reference));
-  if (ref.rows() != p.rows())
-    return InvalidArgument(
-        fmt::format("{}: {} pose rows, the clip has {} frames", reference, ref.rows(), p.rows()));
-  ExhaustiveSearchOptions eo;
-  eo.model = km;
-  eo.num_ranked = 1;
-  KEYANIM_ASSIGN_OR_RETURN(ExhaustiveSearchResult r, SearchAllCombinations(p, ref, count, eo));
-  return r.best_by_error[0].keys;
+  return SelectKeys(p, count, c, ref, km);
 }
 
 std::string JoinKeys(const std::vector<int>& keys) {
