@@ -124,6 +124,25 @@ Status WriteRunReport(const RunCommandOptions& o, const std::vector<int>& keys) 
   return Status::Ok();
 }
 
+// Without poses, run stops after the keys: DIR/pose_template.glb is the rig
+// keyed at each chosen frame, for the animator to pose in the DCC.
+Status WritePoseTemplate(const RunCommandOptions& o, const Rig& rig, const std::vector<int>& keys,
+                         double fps) {
+  const std::string path = (fs::path(o.out_dir) / "pose_template.glb").string();
+  GltfWriteOptions go;
+  go.skinned_mesh = true;
+  go.pieces = false;
+  go.ellipsoids = false;
+  go.closing_key = false;
+  KEYANIM_RETURN_IF_ERROR(WriteRigGltf(path, PoseTemplate(rig, keys, fps), nullptr, go).status());
+  std::printf(
+      "wrote %s\nNext: open it in your DCC (e.g. Blender: File > Import > glTF), pose the rig at "
+      "frames %s (frame numbers = video frames), save it as glTF/FBX, then run again with "
+      "--poses <that file>.\n",
+      path.c_str(), FormatKeys(keys).c_str());
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status RunRun(const RunCommandOptions& o) {
@@ -155,19 +174,7 @@ Status RunRun(const RunCommandOptions& o) {
                 o.criterion.c_str(), o.variant.c_str(), FormatKeys(keys).c_str(), found->condition);
 
   if (o.poses.empty()) {
-    const std::string path = (fs::path(o.out_dir) / "pose_template.glb").string();
-    GltfWriteOptions go;
-    go.skinned_mesh = true;
-    go.pieces = false;
-    go.ellipsoids = false;
-    go.closing_key = false;
-    KEYANIM_RETURN_IF_ERROR(
-        WriteRigGltf(path, PoseTemplate(rig, keys, model.fps), nullptr, go).status());
-    std::printf(
-        "wrote %s\nNext: open it in your DCC (e.g. Blender: File > Import > glTF), pose the rig at "
-        "frames %s (frame numbers = video frames), save it as glTF/FBX, then run again with "
-        "--poses <that file>.\n",
-        path.c_str(), FormatKeys(keys).c_str());
+    KEYANIM_RETURN_IF_ERROR(WritePoseTemplate(o, rig, keys, model.fps));
     WriteRunCycles(o);
     return WriteRunReport(o, keys);
   }
