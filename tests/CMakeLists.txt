@@ -62,4 +62,14 @@ if(TARGET plugin_api_tests)
   target_compile_definitions(plugin_api_tests PRIVATE
     KEYANIM_NO_ENTRY_PLUGIN_PATH="$<TARGET_FILE:keyanim_no_entry_plugin>")
   add_dependencies(plugin_api_tests keyanim_no_entry_plugin)
+  # Every entry point, but another API version (loader_test.cc).
+  add_library(keyanim_wrong_version_plugin MODULE
+              ${CMAKE_CURRENT_SOURCE_DIR}/plugin/api/wrong_version_plugin.cc)
+  target_link_libraries(keyanim_wrong_version_plugin PRIVATE keyanim_plugin_api keyanim_warnings)
+  set_target_properties(keyanim_wrong_version_plugin PROPERTIES
+    PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins
+    CXX_VISIBILITY_PRESET hidden)
+  target_compile_definitions(plugin_api_tests PRIVATE
+    KEYANIM_WRONG_VERSION_PLUGIN_PATH="$<TARGET_FILE:keyanim_wrong_version_plugin>")
+  add_dependencies(plugin_api_tests keyanim_wrong_version_plugin)
 endif()

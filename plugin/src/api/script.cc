@@ -1,5 +1,6 @@
 // RunScript (registry.h): the batch host's `keyanim script FILE` and the
 // viewer's "source" both run scripts through this one loop.
+#include <filesystem>
 #include <fstream>
 
 #include "keyanim/plugin/api/registry.h"
@@ -54,9 +55,9 @@ Result<std::string> Substitute(const std::string& line,
 
 // One non-empty, comment-free line.
 Status RunLine(const Registry& registry, Host& host, const std::string& line, UndoStack* undo) {
-  if (line == "undo" || line == "redo") {
+  if (line == "undo" || line == "redo" || line == "undo;" || line == "redo;") {
     if (undo == nullptr) return FailedPrecondition(line + " is not available in this host");
-    return line == "undo" ? undo->Undo(host) : undo->Redo(host);
+    return line.compare(0, 4, "undo") == 0 ? undo->Undo(host) : undo->Redo(host);
   }
   KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<Command> command, Execute(registry, host, line));
   std::string result = command->result();
@@ -70,6 +71,10 @@ Status RunLine(const Registry& registry, Host& host, const std::string& line, Un
 
 Status RunScript(const Registry& registry, Host& host, const std::string& path, UndoStack* undo,
                  const std::map<std::string, std::string>& variables) {
+  std::error_code ec;
+  // An ifstream opens a directory on Linux and reads nothing: say so instead.
+  if (std::filesystem::is_directory(path, ec))
+    return InvalidArgument(path + ": is a folder, not a script");
   std::ifstream in(path);
   if (!in) return NotFound(path + ": cannot open the script");
   std::string raw;

@@ -140,6 +140,18 @@ TEST(PluginLibrary, ALibraryWithoutTheEntryPointsNamesTheMissingOne) {
 #endif
 }
 
+TEST(PluginLibrary, AnotherApiVersionIsRefusedBeforeInitializePlugin) {
+  Registry registry;
+  const std::string path = KEYANIM_WRONG_VERSION_PLUGIN_PATH;
+  Result<std::unique_ptr<PluginLibrary>> lib = PluginLibrary::Load(path, registry);
+  ASSERT_FALSE(lib.ok());
+  EXPECT_EQ(lib.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_EQ(lib.status().message(), path + ": plugin API version " +
+                                        std::to_string(kPluginApiVersion + 1) +
+                                        ", this host needs " + std::to_string(kPluginApiVersion));
+  EXPECT_TRUE(registry.CommandNames().empty());  // initializePlugin never ran
+}
+
 // kaLoadRig from the loaded plugin, through Execute on a SceneHost: the rig
 // arrives, undo takes it away, redo brings back the very same rig.
 TEST(PluginLibrary, KaLoadRigThroughThePluginUndoesAndRedoes) {

@@ -213,6 +213,23 @@ TEST_F(RunScriptTest, MissingScriptNamesThePath) {
   EXPECT_TRUE(host_.messages().empty());
 }
 
+// An ifstream "opens" a folder on Linux and reads nothing: that must not pass
+// as an empty script.
+TEST_F(RunScriptTest, AFolderIsNotAScript) {
+  Status s = RunScript(registry_, host_, dir_);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(s.message(), dir_ + ": is a folder, not a script");
+}
+
+// Every other line may end in ';' (MEL habit); undo and redo too.
+TEST_F(RunScriptTest, UndoAndRedoTakeATrailingSemicolon) {
+  const std::string path = Write("semicolon.kas", "setTime 5;\nsetTime 9;\nundo;\n");
+  Status s = RunScript(registry_, host_, path, &undo_);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(host_.CurrentTime(), 5.0);
+  ASSERT_TRUE(undo_.CanRedo());
+}
+
 TEST_F(RunScriptTest, AnEmptyScriptRunsNothing) {
   Status s = RunScript(registry_, host_, Write("empty.kas", "// nothing\n\n"), &undo_);
   ASSERT_TRUE(s.ok()) << s.message();
