@@ -143,45 +143,50 @@ int ArgDatabase::FlagUses(const std::string& long_name) const {
   return it == flags_.end() ? 0 : static_cast<int>(it->second.size());
 }
 
+void ArgDatabase::SetSyntax(const Syntax* syntax) {
+  defaults_.clear();
+  if (syntax == nullptr) return;
+  for (const FlagSpec& f : syntax->flags()) defaults_[f.long_name] = f.default_value;
+}
+
 // The text of one use, or the syntax default when the flag (or that use) is absent.
 static std::string ValueText(const std::map<std::string, std::vector<std::string>>& flags,
-                             const Syntax* syntax, const std::string& long_name, int use) {
+                             const std::map<std::string, std::string>& defaults,
+                             const std::string& long_name, int use) {
   auto it = flags.find(long_name);
   if (it != flags.end() && use >= 0 && use < static_cast<int>(it->second.size())) {
     return it->second[use];
   }
-  if (syntax != nullptr) {
-    if (const FlagSpec* flag = syntax->FindFlag(long_name)) return flag->default_value;
-  }
-  return "";
+  auto d = defaults.find(long_name);
+  return d == defaults.end() ? "" : d->second;
 }
 
 bool ArgDatabase::GetBool(const std::string& long_name) const {
   const int uses = FlagUses(long_name);
-  const std::string text = ValueText(flags_, syntax_, long_name, uses > 0 ? uses - 1 : 0);
+  const std::string text = ValueText(flags_, defaults_, long_name, uses > 0 ? uses - 1 : 0);
   return !text.empty() && BoolText(text);
 }
 
 int ArgDatabase::GetInt(const std::string& long_name, int use) const {
   int v = 0;
-  return ParseInt(ValueText(flags_, syntax_, long_name, use), &v) ? v : 0;
+  return ParseInt(ValueText(flags_, defaults_, long_name, use), &v) ? v : 0;
 }
 
 double ArgDatabase::GetDouble(const std::string& long_name, int use) const {
   double v = 0;
-  return ParseDouble(ValueText(flags_, syntax_, long_name, use), &v) ? v : 0.0;
+  return ParseDouble(ValueText(flags_, defaults_, long_name, use), &v) ? v : 0.0;
 }
 
 std::string ArgDatabase::GetString(const std::string& long_name, int use) const {
-  return ValueText(flags_, syntax_, long_name, use);
+  return ValueText(flags_, defaults_, long_name, use);
 }
 
 std::vector<int> ArgDatabase::GetIntList(const std::string& long_name, int use) const {
-  return IntsOf(ValueText(flags_, syntax_, long_name, use));
+  return IntsOf(ValueText(flags_, defaults_, long_name, use));
 }
 
 std::vector<std::string> ArgDatabase::GetStringList(const std::string& long_name, int use) const {
-  return SplitList(ValueText(flags_, syntax_, long_name, use));
+  return SplitList(ValueText(flags_, defaults_, long_name, use));
 }
 
 std::vector<int> ArgDatabase::ArgIntList(int i) const { return IntsOf(args_[i]); }

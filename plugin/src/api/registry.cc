@@ -136,7 +136,7 @@ std::string Join(const std::vector<std::string>& tokens, size_t begin, size_t en
   return text;
 }
 
-// Creates the command and runs DoIt(); `args` must refer to `syntax`.
+// Creates the command and runs DoIt().
 Result<std::unique_ptr<Command>> Run(const CommandEntry& entry, Host& host,
                                      const ArgDatabase& args) {
   std::unique_ptr<Command> command = entry.create();
@@ -184,8 +184,8 @@ Result<std::unique_ptr<Command>> Execute(const Registry& registry, Host& host,
   if (entry == nullptr) {
     return NotFound("unknown command '" + name + "' (help lists the commands)");
   }
-  // The caller's database may point at a Syntax it no longer holds: defaults
-  // come from a fresh one that lives through DoIt().
+  // The caller may have built the database without a Syntax (an adapter's
+  // own parser): the defaults come from the registered one.
   const Syntax syntax = SyntaxOf(*entry);
   ArgDatabase copy = args;
   copy.SetSyntax(&syntax);

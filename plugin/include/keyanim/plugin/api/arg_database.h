@@ -34,10 +34,12 @@ class ArgDatabase {
   // Building (parsers only): values as text, already checked.
   void SetFlag(const std::string& long_name, std::string value);  // appends a use
   void AddArg(std::string value);
-  void SetSyntax(const Syntax* syntax) { syntax_ = syntax; }
+  // Copies the flags' defaults from `syntax` (nullptr: none): the database
+  // keeps no pointer to it, so a temporary Syntax is fine.
+  void SetSyntax(const Syntax* syntax);
 
  private:
-  const Syntax* syntax_ = nullptr;  // for defaults; not owned, outlives the database
+  std::map<std::string, std::string> defaults_;  // long name -> default_value
   std::map<std::string, std::vector<std::string>> flags_;
   std::vector<std::string> args_;
 };
