@@ -64,9 +64,7 @@ TEST(TokenizeCommandLine, UnterminatedQuoteNamesItsColumn) {
 
 // ------------------------------------------------------------------ parser
 
-// Every flag type, a choice flag, multi-use flags and two positionals. The
-// Syntax lives in the fixture because an ArgDatabase reads its defaults
-// through a pointer to it.
+// Every flag type, a choice flag, multi-use flags and two positionals.
 class ParseArgumentsTest : public ::testing::Test {
  protected:
   ParseArgumentsTest() {
@@ -214,6 +212,19 @@ TEST_F(ParseArgumentsTest, UnsetFlagsReturnTheirDefaults) {
   EXPECT_FALSE(db.GetBool("verbose"));
   EXPECT_EQ(db.GetInt("no_such_flag"), 0);
   EXPECT_EQ(db.NumArgs(), 1);  // the optional positional is simply absent
+}
+
+// The database copies the defaults: it outlives the Syntax it was parsed with.
+TEST(ParseArguments, DefaultsOutliveATemporarySyntax) {
+  auto make = [] {
+    Syntax s;
+    s.AddFlag("c", "count", ArgType::kInt, "how many", "7");
+    return s;
+  };
+  const Result<ArgDatabase> db = ParseArguments("x", make(), {});
+  ASSERT_TRUE(db.ok()) << db.status().message();
+  EXPECT_FALSE(db->IsFlagSet("count"));
+  EXPECT_EQ(db->GetInt("count"), 7);
 }
 
 TEST_F(ParseArgumentsTest, DoubleDashEndsTheFlags) {
