@@ -88,7 +88,8 @@ void AddArgvCommands(CLI::App& app, const plugin::Registry& registry, const Argv
     auto syntax = std::make_shared<Syntax>(entry->syntax ? entry->syntax() : Syntax());
     auto collected = std::make_shared<Collected>();
     const size_t space = name.find(' ');
-    CLI::App* parent = space == std::string::npos ? &app : Group(app, groups, name.substr(0, space));
+    CLI::App* parent =
+        space == std::string::npos ? &app : Group(app, groups, name.substr(0, space));
     const std::string word = space == std::string::npos ? name : name.substr(space + 1);
     CLI::App* cmd = parent->add_subcommand(word, syntax->description());
     // Reserve first: AddFlag keeps references into these vectors.

@@ -5,11 +5,10 @@
 // `script` and the viewer console parse.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "keyanim/plugin/api/registry.h"
 

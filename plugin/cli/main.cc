@@ -4,6 +4,7 @@
 // runs any registry command through `exec "CMD -flag value"` or a script
 // through `script FILE`. Errors are one line, "keyanim: error: <command>:
 // <file>: <problem>", and a non-zero exit.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -11,8 +12,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "argv_bridge.h"
 #include "batch_host.h"
@@ -84,8 +83,7 @@ void AddHostCommands(CLI::App& app, Session& s) {
   auto words = std::make_shared<std::vector<std::string>>();
   CLI::App* exec = app.add_subcommand(
       "exec", "Run one registry command, Maya-style: keyanim exec \"kaSelectKeys -c 4\"");
-  exec->add_option("command", *words, "The command line ('help' lists every command)")
-      ->required();
+  exec->add_option("command", *words, "The command line ('help' lists every command)")->required();
   exec->callback([&s, words] { s.action = [&s, words] { return RunExec(s, *words); }; });
 
   auto file = std::make_shared<std::string>();
@@ -97,9 +95,8 @@ void AddHostCommands(CLI::App& app, Session& s) {
       ->type_name("NAME=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  script->callback([&s, file, defs] {
-    s.action = [&s, file, defs] { return RunScriptFile(s, *file, *defs); };
-  });
+  script->callback(
+      [&s, file, defs] { s.action = [&s, file, defs] { return RunScriptFile(s, *file, *defs); }; });
 }
 
 }  // namespace
@@ -122,7 +119,8 @@ int main(int argc, char** argv) {
   app.fallthrough();  // -q after the subcommand, as before the registry
   app.add_flag("-q,--quiet", s.quiet, "No progress bars or informational output");
   std::string plugin_flag;  // already read by PluginPathFromArgv
-  app.add_option("--plugin", plugin_flag, "The plugin library to load (default: " + plugin_path + ")")
+  app.add_option("--plugin", plugin_flag,
+                 "The plugin library to load (default: " + plugin_path + ")")
       ->type_name("PATH");
   app.set_version_flag("--version", "keyanim 0.1.0");
   keyanim::cli::AddArgvCommands(

@@ -36,8 +36,9 @@ std::string SilhouetteSource(const fs::path& folder) {
 
 void PrintParameters(const ParameterCycles& p, double pc_period) {
   const CycleAnalysis& a = p.analysis;
-  std::printf("10-parameter poses (%s): period %.2f frames (PCs: %.2f), %d cycle(s) of %d samples\n",
-              BaseName(p.source).c_str(), a.period.period, pc_period, a.num_cycles(), a.length);
+  std::printf(
+      "10-parameter poses (%s): period %.2f frames (PCs: %.2f), %d cycle(s) of %d samples\n",
+      BaseName(p.source).c_str(), a.period.period, pc_period, a.num_cycles(), a.length);
   for (size_t c = 0; c < p.columns.size(); ++c) {
     const Eigen::VectorXd m = a.mean.col(static_cast<Eigen::Index>(c));
     std::printf("  %-10s mean cycle range [%.3f, %.3f], mean std %.3f\n", p.columns[c].c_str(),

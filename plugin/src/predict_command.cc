@@ -117,9 +117,8 @@ std::string ParamsJson(const Prediction& p, const KeyPoses& keys, const Rig& rig
 
 }  // namespace
 
-std::string PredictionParamsJson(const Prediction& prediction, const KeyPoses& keys,
-                                 const Rig& rig, const PredictCommandOptions& options,
-                                 double condition) {
+std::string PredictionParamsJson(const Prediction& prediction, const KeyPoses& keys, const Rig& rig,
+                                 const PredictCommandOptions& options, double condition) {
   return ParamsJson(prediction, keys, rig, options, condition);
 }
 

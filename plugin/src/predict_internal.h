@@ -41,9 +41,8 @@ Result<PredictionOutputs> BuildPrediction(const Rig& rig, const Eigen::MatrixXd&
 
 // The text of OUT.params.json (the 10-parameter form, anim/ten_parameters.h),
 // for every writer of it (predict, run, the scene command kaExport).
-std::string PredictionParamsJson(const Prediction& prediction, const KeyPoses& keys,
-                                 const Rig& rig, const PredictCommandOptions& options,
-                                 double condition);
+std::string PredictionParamsJson(const Prediction& prediction, const KeyPoses& keys, const Rig& rig,
+                                 const PredictCommandOptions& options, double condition);
 
 // OUT.glb, OUT.bvh, OUT.params.json, OUT.params.csv; on error none is left.
 Status WritePredictionFiles(const std::string& out, const Rig& rig, const PredictionOutputs& result,

@@ -56,9 +56,12 @@ json Columns(const Eigen::MatrixXd& m) {
 }
 
 json CycleJson(const CycleAnalysis& c) {
-  return {{"period_frames", c.period.period}, {"period_seconds", c.period_seconds()},
-          {"starts", c.starts},               {"ends", c.ends},
-          {"mean", Columns(c.mean)},          {"stddev", Columns(c.stddev)}};
+  return {{"period_frames", c.period.period},
+          {"period_seconds", c.period_seconds()},
+          {"starts", c.starts},
+          {"ends", c.ends},
+          {"mean", Columns(c.mean)},
+          {"stddev", Columns(c.stddev)}};
 }
 
 // NaN (not computed) as null: JSON has no NaN.
@@ -88,17 +91,20 @@ json DataJson(const ReportData& d) {
   if (d.has_cycles) j["cycles"] = CycleJson(d.cycles);
   if (d.has_cluster) {
     const ClusterFitData& c = d.cluster;
-    j["cluster"] = {{"control_points", c.control_points}, {"labels", c.labels},
-                    {"keys", c.keys},                     {"centroids", Columns(c.centroids)},
-                    {"samples_per_frame", c.samples_per_frame}, {"spline", Columns(c.spline)}};
+    j["cluster"] = {{"control_points", c.control_points},
+                    {"labels", c.labels},
+                    {"keys", c.keys},
+                    {"centroids", Columns(c.centroids)},
+                    {"samples_per_frame", c.samples_per_frame},
+                    {"spline", Columns(c.spline)}};
   }
   if (d.has_key_count_errors) {
     const KeyCountErrorData& e = d.key_count_errors;
     json by = json::object();
     for (size_t c = 0; c < e.criteria.size(); ++c)
       by[e.criteria[c]] = {{"error", Finite(e.error[c])}, {"keys", e.keys[c]}};
-    j["error_vs_keys"] = {{"variant", e.variant},         {"num_parameters", e.num_parameters},
-                          {"num_keys", e.num_keys},       {"criteria", by},
+    j["error_vs_keys"] = {{"variant", e.variant},           {"num_parameters", e.num_parameters},
+                          {"num_keys", e.num_keys},         {"criteria", by},
                           {"mean_all", Finite(e.mean_all)}, {"truth", d.truth_path}};
   }
   if (d.has_evaluation) {

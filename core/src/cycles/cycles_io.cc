@@ -41,7 +41,6 @@ Eigen::VectorXd ToVector(const json& a) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-
 // The analysis's keys (shared by the top level and "parameters").
 json AnalysisJson(const CycleAnalysis& a) {
   json cycles = json::array();

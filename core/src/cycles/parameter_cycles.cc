@@ -32,8 +32,8 @@ Result<ParameterCycles> AnalyzeParameterCycles(const Eigen::MatrixXd& params,
   CycleOptions o = options;
   o.num_dims = 0;
   o.standardize_period = true;
-  KEYANIM_ASSIGN_OR_RETURN(
-      out.analysis, AnalyzeCycles(UnwrapDegreeColumns(params, {3, 4, 5}), locate, fps, o));
+  KEYANIM_ASSIGN_OR_RETURN(out.analysis,
+                           AnalyzeCycles(UnwrapDegreeColumns(params, {3, 4, 5}), locate, fps, o));
   return out;
 }
 

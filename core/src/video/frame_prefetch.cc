@@ -7,7 +7,8 @@
 namespace keyanim::internal {
 
 PrefetchSource::PrefetchSource(FrameSource& inner, int capacity)
-    : inner_(inner), capacity_(static_cast<size_t>(capacity < 1 ? 1 : capacity)),
+    : inner_(inner),
+      capacity_(static_cast<size_t>(capacity < 1 ? 1 : capacity)),
       position_(inner.position()) {}
 
 PrefetchSource::~PrefetchSource() { Stop(); }
@@ -29,7 +30,8 @@ void PrefetchSource::Run() {
       else
         slot.status = got.status();
     } catch (const std::exception& e) {
-      slot.status = Internal(inner_.FrameName(inner_.position()) + ": decoding failed: " + e.what());
+      slot.status =
+          Internal(inner_.FrameName(inner_.position()) + ": decoding failed: " + e.what());
     }
     const bool terminal = !slot.status.ok() || !slot.got;
     if (!terminal) slot.image = std::move(image);

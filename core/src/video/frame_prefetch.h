@@ -42,8 +42,8 @@ class PrefetchSource : public FrameSource {
 
  private:
   struct Slot {
-    Status status;      // not ok: the inner source's error (terminal)
-    bool got = false;   // false with an ok status: the end of the clip (terminal)
+    Status status;     // not ok: the inner source's error (terminal)
+    bool got = false;  // false with an ok status: the end of the clip (terminal)
     Image image;
   };
   void Run();
@@ -53,10 +53,10 @@ class PrefetchSource : public FrameSource {
   const size_t capacity_;
   std::mutex mu_;
   std::condition_variable filled_, drained_;  // queue gained / lost an entry (or stop)
-  std::deque<Slot> queue_;     // guarded by mu_; ends with a terminal slot once finished
-  std::vector<Image> spare_;   // guarded by mu_; buffers handed back by Next
-  bool stop_ = false;          // guarded by mu_
-  bool finished_ = false;      // guarded by mu_: a terminal slot was queued
+  std::deque<Slot> queue_;    // guarded by mu_; ends with a terminal slot once finished
+  std::vector<Image> spare_;  // guarded by mu_; buffers handed back by Next
+  bool stop_ = false;         // guarded by mu_
+  bool finished_ = false;     // guarded by mu_: a terminal slot was queued
   std::thread thread_;
   int position_ = 0;
 };

@@ -312,7 +312,8 @@ bool CleanInRegion(const cv::Mat& bin, const cv::Mat& joined, int64_t total, con
   }
   const cv::Rect bb(r.x + stat(best, cv::CC_STAT_LEFT) - 1, r.y + stat(best, cv::CC_STAT_TOP) - 1,
                     stat(best, cv::CC_STAT_WIDTH) + 2, stat(best, cv::CC_STAT_HEIGHT) + 2);
-  const cv::Rect h = bb & cv::Rect(0, 0, bin.cols, bin.rows);  // inside r: best is off r's inner edges
+  const cv::Rect h =
+      bb & cv::Rect(0, 0, bin.cols, bin.rows);  // inside r: best is off r's inner edges
   cv::compare(b.labels(h - r.tl()), best, b.keep, cv::CMP_EQ);
   cv::bitwise_and(b.keep, bin(h), b.keep);
   FillHolesAndMeasure(b.keep, h, max_hole_fraction, b, out);

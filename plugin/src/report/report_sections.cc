@@ -3,8 +3,8 @@
 // cycles.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "keyanim/base/file_util.h"
@@ -19,9 +19,7 @@ std::vector<double> Vec(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-std::string Note(const std::string& text) {
-  return "<p class=\"note\">" + Escape(text) + "</p>\n";
-}
+std::string Note(const std::string& text) { return "<p class=\"note\">" + Escape(text) + "</p>\n"; }
 
 // Mean cycle of some columns of an analysis: mean solid, +-1 std dashed.
 std::string MeanCyclePlot(const std::string& title, const CycleAnalysis& c,
@@ -32,7 +30,8 @@ std::string MeanCyclePlot(const std::string& title, const CycleAnalysis& c,
   for (size_t i = 0; i < cols.size(); ++i) {
     const int k = cols[i];
     const char* color = kColors[i % 8];
-    const Eigen::VectorXd hi = c.mean.col(k) + c.stddev.col(k), lo = c.mean.col(k) - c.stddev.col(k);
+    const Eigen::VectorXd hi = c.mean.col(k) + c.stddev.col(k),
+                          lo = c.mean.col(k) - c.stddev.col(k);
     s.push_back({names[i], phase, Col(c.mean, k), color, false, false, "mean " + names[i]});
     s.push_back({"", phase, Vec(hi), color, true, false, "+std " + names[i]});
     s.push_back({"", phase, Vec(lo), color, true, false, "-std " + names[i]});
@@ -49,20 +48,23 @@ std::string ClusterSection(const ReportData& d, int* plots) {
   o << "<p>A spline is fitted to the leading trajectories with " << c.control_points.size()
     << " control points (green: frames " << ListText(c.control_points) << "); the control "
     << "points, placed in the (PC1, PC2) plane, are clustered into " << c.keys.size()
-    << " classes, and each class keeps its frame nearest the centroid: keys <b>"
-    << ListText(c.keys) << "</b> (gold).</p>\n";
+    << " classes, and each class keeps its frame nearest the centroid: keys <b>" << ListText(c.keys)
+    << "</b> (gold).</p>\n";
   std::vector<double> t(c.spline.rows());
   for (Eigen::Index i = 0; i < c.spline.rows(); ++i) t[i] = double(i) / c.samples_per_frame;
   const std::vector<double> x = Frames(d.num_frames);
-  std::vector<Series> s = {{"PC1", x, Col(d.raw, 0), "#bbb", false, false, "pc1"},
-                           {"spline PC1", t, Col(c.spline, 0), kColors[0], false, false, "spline_pc1"},
-                           {"PC2", x, Col(d.raw, 1), "#ddd", false, false, "pc2"},
-                           {"spline PC2", t, Col(c.spline, 1), kColors[1], false, false, "spline_pc2"}};
+  std::vector<Series> s = {
+      {"PC1", x, Col(d.raw, 0), "#bbb", false, false, "pc1"},
+      {"spline PC1", t, Col(c.spline, 0), kColors[0], false, false, "spline_pc1"},
+      {"PC2", x, Col(d.raw, 1), "#ddd", false, false, "pc2"},
+      {"spline PC2", t, Col(c.spline, 1), kColors[1], false, false, "spline_pc2"}};
   std::vector<Marker> marks;
   for (int f : c.control_points)
-    for (int k = 0; k < 2; ++k) marks.push_back({double(f), d.raw(f, k), "#2ca02c", false, true, 3});
+    for (int k = 0; k < 2; ++k)
+      marks.push_back({double(f), d.raw(f, k), "#2ca02c", false, true, 3});
   for (int f : c.keys)
-    for (int k = 0; k < 2; ++k) marks.push_back({double(f), d.raw(f, k), "#e6a700", false, true, 5});
+    for (int k = 0; k < 2; ++k)
+      marks.push_back({double(f), d.raw(f, k), "#e6a700", false, true, 5});
   o << Plot("Fig. 5.5 left: spline fit of PC1, PC2 over frames (green: control points, gold: keys)",
             s, marks, {}, {}, 260);
   std::vector<Series> plane = {
@@ -72,7 +74,8 @@ std::string ClusterSection(const ReportData& d, int* plots) {
                "class " + std::to_string(k + 1)};
     for (size_t i = 0; i < c.labels.size(); ++i)
       if (c.labels[i] == k)
-        cls.x.push_back(d.raw(c.control_points[i], 0)), cls.y.push_back(d.raw(c.control_points[i], 1));
+        cls.x.push_back(d.raw(c.control_points[i], 0)),
+            cls.y.push_back(d.raw(c.control_points[i], 1));
     plane.push_back(cls);
   }
   std::vector<Marker> pm;
@@ -114,8 +117,8 @@ std::string KeyCountSection(const ReportData& d, int* plots) {
     for (size_t i = 0; i < x.size(); ++i)
       if (std::isfinite(e.error[c][i]) && e.error[c][i] > 1e-9 * top)
         marks.push_back({x[i], e.error[c][i], kColors[c], false, true, 2.5});
-  o << Plot("Fig. 4.14: mean error (degrees, log scale) against the number of keys", s, marks, {}, {},
-            260, true);
+  o << Plot("Fig. 4.14: mean error (degrees, log scale) against the number of keys", s, marks, {},
+            {}, 260, true);
   ++*plots;
   o << "<table><tr><th>keys</th>";
   for (const std::string& c : e.criteria) o << "<th>" << c << "</th>";
@@ -137,9 +140,9 @@ std::string JointErrorSection(const ReportData& d, int* plots) {
   const EvaluationReport& r = d.evaluation;
   std::ostringstream o;
   o << "<p>The prediction (" << Escape(BaseName(d.anim_path)) << ") against the ground truth ("
-    << Escape(BaseName(d.truth_path)) << "), " << r.num_frames << " frames, "
-    << r.num_moving_joints << " moving joints: mean joint error <b>"
-    << Num(r.mean_joint_error_deg) << "&deg;</b> (angle between predicted and true local "
+    << Escape(BaseName(d.truth_path)) << "), " << r.num_frames << " frames, " << r.num_moving_joints
+    << " moving joints: mean joint error <b>" << Num(r.mean_joint_error_deg)
+    << "&deg;</b> (angle between predicted and true local "
     << "rotations), largest " << Num(r.max_joint_error_deg) << "&deg;; the study's |Euler| error "
     << Num(r.euler_abs_error_deg) << "&deg; per angle.</p>\n";
   std::vector<std::string> names;

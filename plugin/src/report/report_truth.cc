@@ -173,7 +173,8 @@ Status AddTruthSections(const ReportCommandOptions& o, const AnalysisModel& m, R
   io.require_skin = false;
   KEYANIM_ASSIGN_OR_RETURN(Rig rig, ImportRig(skeleton_file, io));
   KEYANIM_ASSIGN_OR_RETURN(NamedClip named, ReadGroundTruthCsv(o.truth));
-  KEYANIM_ASSIGN_OR_RETURN(Clip all, MatchClipToSkeleton(named, rig.skeleton, BaseName(skeleton_file)));
+  KEYANIM_ASSIGN_OR_RETURN(Clip all,
+                           MatchClipToSkeleton(named, rig.skeleton, BaseName(skeleton_file)));
   std::optional<FrameMap> map;
   if (!o.frame_map.empty()) {
     KEYANIM_ASSIGN_OR_RETURN(FrameMap fm, ReadFrameMap(o.frame_map));
@@ -185,7 +186,8 @@ Status AddTruthSections(const ReportCommandOptions& o, const AnalysisModel& m, R
   std::vector<bool> moving;
   for (const JointError& e : self.joints) moving.push_back(e.moving);
   const Eigen::MatrixXd ref = ReferenceMatrix(rig.skeleton, truth, moving);
-  KEYANIM_ASSIGN_OR_RETURN(d->key_count_errors, KeyCountErrors(m.KeyProjections(o.fourier), ref, o));
+  KEYANIM_ASSIGN_OR_RETURN(d->key_count_errors,
+                           KeyCountErrors(m.KeyProjections(o.fourier), ref, o));
   d->has_key_count_errors = true;
   if (!o.anim.empty()) {
     d->anim_path = o.anim;

@@ -120,7 +120,8 @@ std::string Plot(const std::string& title, const std::vector<Series>& series,
   std::vector<std::vector<double>> ys;
   for (const Series& s : series) {
     ys.emplace_back();
-    for (size_t i = 0; i < s.x.size(); ++i) ys.back().push_back(ty(s.y[i])), f.Add(s.x[i], ty(s.y[i]));
+    for (size_t i = 0; i < s.x.size(); ++i)
+      ys.back().push_back(ty(s.y[i])), f.Add(s.x[i], ty(s.y[i]));
   }
   for (const Marker& m : markers) f.Add(m.x, ty(m.y));
   f.Close();
@@ -151,8 +152,8 @@ std::string Plot(const std::string& title, const std::vector<Series>& series,
     const double x = f.px(m.x), y = f.py(ty(m.y)), d = m.down ? m.size + 1 : -(m.size + 1);
     if (!std::isfinite(y)) continue;
     if (m.circle)
-      o << "<circle class=\"marker\" cx=\"" << Num(x) << "\" cy=\"" << Num(y) << "\" r=\""
-        << m.size << "\" fill=\"" << m.color << "\" stroke=\"#222\" stroke-width=\"0.8\"/>\n";
+      o << "<circle class=\"marker\" cx=\"" << Num(x) << "\" cy=\"" << Num(y) << "\" r=\"" << m.size
+        << "\" fill=\"" << m.color << "\" stroke=\"#222\" stroke-width=\"0.8\"/>\n";
     else
       o << "<path class=\"marker\" fill=\"" << m.color << "\" d=\"M" << Num(x - m.size) << ","
         << Num(y - d) << " L" << Num(x + m.size) << "," << Num(y - d) << " L" << Num(x) << ","
@@ -180,8 +181,8 @@ std::string BarChart(const std::string& title, const std::vector<std::string>& l
     << "\" y=\"32\" class=\"tick\" text-anchor=\"end\">" << Num(hi) << " " << Escape(unit)
     << "</text>\n<path class=\"series\" data-name=\"bars\" fill=\"#1f77b4\" d=\"";
   for (size_t i = 0; i < labels.size(); ++i)
-    o << "M" << l << "," << Num(top + row * i + 2) << " H" << Num(px(value[i])) << " v"
-      << row - 4 << " H" << l << " Z ";
+    o << "M" << l << "," << Num(top + row * i + 2) << " H" << Num(px(value[i])) << " v" << row - 4
+      << " H" << l << " Z ";
   o << "\"/>\n";
   for (size_t i = 0; i < labels.size(); ++i) {
     const double y = top + row * i + row / 2;

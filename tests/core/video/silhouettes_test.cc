@@ -235,10 +235,10 @@ TEST(BadInput, MidClipFrameOfAnotherSizeIsNamed) {
   fs::create_directories(clip + "/frames");
   ASSERT_TRUE(WriteImage(clip + "/background.png", Scene(160, 90, 0, 0, false, 0, 0)).ok());
   for (int i = 0; i < 24; ++i)
-    ASSERT_TRUE(WriteImage(Frame(clip + "/frames", i),
-                           i == 20 ? Image::Zeros(150, 90, 3)
-                                   : Scene(160, 90, 0, 0, true, 40 + 3 * i, 45))
-                    .ok());
+    ASSERT_TRUE(
+        WriteImage(Frame(clip + "/frames", i),
+                   i == 20 ? Image::Zeros(150, 90, 3) : Scene(160, 90, 0, 0, true, 40 + 3 * i, 45))
+            .ok());
   Result<Silhouettes> s = ExtractSilhouettes(clip + "/frames", {});
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.status().code(), StatusCode::kDataLoss);
@@ -255,7 +255,9 @@ TEST(ExtractSilhouettes, SecondDecodeMatchesTheFrameCache) {
   SilhouetteOptions cached, again;
   again.frame_cache_bytes = 0;
   int masks = 0;
-  again.on_mask = [&](int i, const Image&) { return i == masks++ ? Status::Ok() : Internal("order"); };
+  again.on_mask = [&](int i, const Image&) {
+    return i == masks++ ? Status::Ok() : Internal("order");
+  };
   Result<Silhouettes> a = ExtractSilhouettes(frames, cached), b = ExtractSilhouettes(frames, again);
   ASSERT_TRUE(a.ok()) << a.status().message();
   ASSERT_TRUE(b.ok()) << b.status().message();

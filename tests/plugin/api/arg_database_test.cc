@@ -2,12 +2,13 @@
 // behind `keyanim exec`, scripts and the viewer console, so every spelling a
 // user may type ("-c 4", "--count=4", "-keys 1 5 9") must land in the same
 // ArgDatabase, and every mistake must come back naming the command and flag.
+#include "keyanim/plugin/api/arg_database.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "keyanim/plugin/api/arg_database.h"
 #include "keyanim/plugin/api/syntax.h"
 
 namespace keyanim::plugin {
@@ -116,8 +117,8 @@ class ParseArgumentsTest : public ::testing::Test {
 };
 
 TEST_F(ParseArgumentsTest, EverySpellingOfAFlagIsTheSameFlag) {
-  for (const char* text : {"m.json -c 4", "m.json -count 4", "m.json --count 4",
-                           "m.json --count=4", "m.json -c=4", "-c 4 m.json"}) {
+  for (const char* text : {"m.json -c 4", "m.json -count 4", "m.json --count 4", "m.json --count=4",
+                           "m.json -c=4", "-c 4 m.json"}) {
     const ArgDatabase db = ParseOk(text);
     EXPECT_TRUE(db.IsFlagSet("count")) << text;
     EXPECT_EQ(db.FlagUses("count"), 1) << text;

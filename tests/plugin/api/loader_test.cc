@@ -2,6 +2,8 @@
 // are not plugins. Each test tears down in the order the loader requires:
 // commands (the undo stack) and nodes first, since their code lives in the
 // library, then Unload, then the registry (declared first, destroyed last).
+#include "keyanim/plugin/api/loader.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,7 +12,6 @@
 #include <vector>
 
 #include "keyanim/plugin/api/host.h"
-#include "keyanim/plugin/api/loader.h"
 #include "keyanim/plugin/api/registry.h"
 #include "test_data.h"
 

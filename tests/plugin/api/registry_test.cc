@@ -2,6 +2,8 @@
 // that the contract is tested apart from any real plugin: registration and
 // ownership, longest-name dispatch, the built-in help, and undo/redo that
 // restores the host exactly.
+#include "keyanim/plugin/api/registry.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "keyanim/plugin/api/host.h"
-#include "keyanim/plugin/api/registry.h"
 
 namespace keyanim::plugin {
 namespace {
@@ -25,8 +26,8 @@ class StepTimeCommand : public Command {
  public:
   static Syntax MakeSyntax() {
     Syntax s;
-    s.SetDescription("advance the scene time").AddFlag("b", "by", ArgType::kDouble,
-                                                       "how many frames", "1");
+    s.SetDescription("advance the scene time")
+        .AddFlag("b", "by", ArgType::kDouble, "how many frames", "1");
     return s;
   }
   Status DoIt(const ArgDatabase& args, Host& host) override {
@@ -156,9 +157,9 @@ TEST_F(RegistryTest, RegistrationErrors) {
   // The original entry survived the duplicate attempt.
   EXPECT_TRUE(registry_.FindCommand("echo")->syntax == &EchoCommand::MakeSyntax);
   EXPECT_EQ(registry_.DeregisterCommand("nothing").code(), StatusCode::kNotFound);
-  EXPECT_EQ(registry_.CommandNames(), (std::vector<std::string>{"echo", "fail", "grp", "grp sub",
-                                                                "grp sub deep", "stepTime",
-                                                                "stuck"}));
+  EXPECT_EQ(registry_.CommandNames(),
+            (std::vector<std::string>{"echo", "fail", "grp", "grp sub", "grp sub deep", "stepTime",
+                                      "stuck"}));
 }
 
 TEST_F(RegistryTest, DuplicateErrorNamesTheOwner) {
@@ -200,8 +201,8 @@ TEST_F(RegistryTest, ExecuteWithParsedArgumentsUsesTheCommandsDefaults) {
 
 TEST_F(RegistryTest, HelpListsCommandsAndHelpNameShowsTheUsage) {
   const std::string all = Run("help");
-  for (const char* text : {"stepTime", "advance the scene time", "echo", "print the words",
-                           "grp sub deep", "help"}) {
+  for (const char* text :
+       {"stepTime", "advance the scene time", "echo", "print the words", "grp sub deep", "help"}) {
     EXPECT_NE(all.find(text), std::string::npos) << text << " in\n" << all;
   }
   EXPECT_EQ(Run("help stepTime"),

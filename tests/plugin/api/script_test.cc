@@ -145,8 +145,7 @@ TEST_F(RunScriptTest, UndefinedVariableIsAnErrorNamingItAndTheLine) {
   Status s = RunScript(registry_, host_, path, nullptr, {{"other", "2"}});
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(s.message(),
-            path + ":2: undefined variable 'missing' (set it with -D missing=VALUE)");
+  EXPECT_EQ(s.message(), path + ":2: undefined variable 'missing' (set it with -D missing=VALUE)");
   EXPECT_EQ(host_.CurrentTime(), 1.0);  // line 3 did not run
 
   const std::string open = Write("open.kas", "setTime ${frame\n");

@@ -9,8 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -72,7 +72,8 @@ void ExpectSameBvh(const std::string& a, const std::string& b) {
     char* end_a = nullptr;
     char* end_b = nullptr;
     const double va = std::strtod(ta.c_str(), &end_a), vb = std::strtod(tb.c_str(), &end_b);
-    ASSERT_TRUE(*end_a == '\0' && *end_b == '\0') << "token " << token << ": " << ta << " vs " << tb;
+    ASSERT_TRUE(*end_a == '\0' && *end_b == '\0')
+        << "token " << token << ": " << ta << " vs " << tb;
     EXPECT_NEAR(va, vb, 1e-6 * std::max(1.0, std::abs(va))) << "token " << token;
     ++numeric_differences;
   }

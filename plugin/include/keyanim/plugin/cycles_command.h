@@ -59,8 +59,8 @@ struct LoopSummary {
   int cycles = 0;  // cycles averaged
   int frames = 0;  // frames of the loop (the closing key repeats frame 0)
   double fps = 0;
-  double join_max_deg = 0;  // largest joint rotation between the loop's last frame and its first
-  double step_max_deg = 0;  // largest joint rotation between two consecutive loop frames
+  double join_max_deg = 0;   // largest joint rotation between the loop's last frame and its first
+  double step_max_deg = 0;   // largest joint rotation between two consecutive loop frames
   double seam_step_deg = 0;  // the same including the seam (last frame -> first)
 };
 

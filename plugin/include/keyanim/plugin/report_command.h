@@ -6,7 +6,8 @@
 // PC trajectories with the frame clusters (fig. 5.5), the cycle starts and
 // the mean cycle of the PCs and of the predicted 10-parameter poses (fig.
 // 5.7-5.8); with a ground truth, the error against key count per criterion
-// (fig. 4.14) and per-joint error bars of the prediction. The numbers behind every plot are also embedded as JSON
+// (fig. 4.14) and per-joint error bars of the prediction. The numbers behind every plot are also
+// embedded as JSON
 // (<script type="application/json" id="report-data">) so tests and tools can
 // read them; a small script sets document.title to "ok" once it has checked
 // that every plot rendered (a headless browser test reads the title).
@@ -68,8 +69,8 @@ struct KeyCountErrorData {
   std::string variant;
   int num_parameters = 0;  // columns of Y_ref: 3 x moving joints
   std::vector<int> num_keys;
-  std::vector<std::string> criteria;             // condition, spline, cluster, optimal
-  std::vector<std::vector<double>> error;        // [criterion][key count]
+  std::vector<std::string> criteria;                // condition, spline, cluster, optimal
+  std::vector<std::vector<double>> error;           // [criterion][key count]
   std::vector<std::vector<std::vector<int>>> keys;  // [criterion][key count]
   std::vector<double> mean_all;  // mean over every non-singular key set (NaN: too many)
 };
@@ -100,7 +101,7 @@ struct ReportData {
   KeyCountErrorData key_count_errors;
   std::string truth_note;  // why the truth sections are missing
   bool has_evaluation = false;
-  EvaluationReport evaluation;  // the prediction (anim) against the truth
+  EvaluationReport evaluation;          // the prediction (anim) against the truth
   std::vector<std::string> thumbnails;  // frame file paths in the contact sheet
   std::vector<int> thumbnail_frames;
 };
