@@ -42,11 +42,8 @@ struct Session {
 
 Status RunOne(Session& s, const std::string& name, const std::vector<std::string>& tokens) {
   keyanim::cli::BatchHost host(&s.registry, s.quiet);
-  const plugin::CommandEntry* entry = s.registry.FindCommand(name);
-  const plugin::Syntax syntax = entry->syntax ? entry->syntax() : plugin::Syntax();
-  KEYANIM_ASSIGN_OR_RETURN(plugin::ArgDatabase args, plugin::ParseArguments(name, syntax, tokens));
   KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<plugin::Command> command,
-                           plugin::Execute(s.registry, host, name, args));
+                           plugin::Execute(s.registry, host, name, tokens));
   keyanim::cli::PrintResult(command->result());
   return Status::Ok();
 }

@@ -167,9 +167,19 @@ Result<std::unique_ptr<Command>> Execute(const Registry& registry, Host& host,
     return NotFound("unknown command '" + tokens[0] + "' (help lists the commands)");
   }
   ++words;  // the loop decremented once past the match
+  return Execute(registry, host, entry->name,
+                 std::vector<std::string>(tokens.begin() + words, tokens.end()));
+}
+
+Result<std::unique_ptr<Command>> Execute(const Registry& registry, Host& host,
+                                         const std::string& name,
+                                         const std::vector<std::string>& arguments) {
+  const CommandEntry* entry = registry.FindCommand(name);
+  if (entry == nullptr) {
+    return NotFound("unknown command '" + name + "' (help lists the commands)");
+  }
   const Syntax syntax = SyntaxOf(*entry);
-  const std::vector<std::string> rest(tokens.begin() + words, tokens.end());
-  KEYANIM_ASSIGN_OR_RETURN(ArgDatabase args, ParseArguments(entry->name, syntax, rest));
+  KEYANIM_ASSIGN_OR_RETURN(ArgDatabase args, ParseArguments(entry->name, syntax, arguments));
   return Run(*entry, host, args);
 }
 

@@ -68,7 +68,12 @@ class Registry {
 // error, prefixed with the command name. `help` and `help NAME` are built in.
 Result<std::unique_ptr<Command>> Execute(const Registry& registry, Host& host,
                                          const std::string& command_line);
-// The same with arguments already parsed (the argv host parses with CLI11).
+// The same for a known command name and its argument tokens, unparsed (the
+// argv host: the shell split them, CLI11 checked their shape).
+Result<std::unique_ptr<Command>> Execute(const Registry& registry, Host& host,
+                                         const std::string& name,
+                                         const std::vector<std::string>& arguments);
+// The same with arguments already parsed (an adapter with its own parser).
 Result<std::unique_ptr<Command>> Execute(const Registry& registry, Host& host,
                                          const std::string& name, const ArgDatabase& args);
 
