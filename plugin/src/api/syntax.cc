@@ -37,15 +37,22 @@ Syntax& Syntax::AddFlag(FlagSpec flag) {
   return *this;
 }
 
-Syntax& Syntax::AddFlag(const std::string& short_name, const std::string& long_name, ArgType type,
-                        const std::string& help, const std::string& default_value) {
+FlagSpec MakeFlag(const std::string& short_name, const std::string& long_name, ArgType type,
+                  const std::string& help, const std::string& default_value,
+                  std::vector<std::string> choices) {
   FlagSpec flag;
   flag.short_name = short_name;
   flag.long_name = long_name;
   flag.type = type;
   flag.help = help;
   flag.default_value = default_value;
-  return AddFlag(std::move(flag));
+  flag.choices = std::move(choices);
+  return flag;
+}
+
+Syntax& Syntax::AddFlag(const std::string& short_name, const std::string& long_name, ArgType type,
+                        const std::string& help, const std::string& default_value) {
+  return AddFlag(MakeFlag(short_name, long_name, type, help, default_value));
 }
 
 Syntax& Syntax::AddArg(ArgSpec arg) {

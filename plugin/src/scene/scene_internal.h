@@ -28,20 +28,6 @@ Status RegisterModelCommands(Registry& registry);  // kaSilhouettes, kaAnalyze, 
 Status RegisterPoseCommands(Registry& registry);   // kaKeyPose, kaPredict
 Status RegisterBakeCommands(Registry& registry);   // kaBake, kaExport, kaEvaluate
 
-// A FlagSpec without aggregate initialisation (-Wmissing-field-initializers).
-inline FlagSpec MakeFlag(const std::string& short_name, const std::string& long_name, ArgType type,
-                         const std::string& help, const std::string& default_value = "",
-                         std::vector<std::string> choices = {}) {
-  FlagSpec f;
-  f.short_name = short_name;
-  f.long_name = long_name;
-  f.type = type;
-  f.help = help;
-  f.default_value = default_value;
-  f.choices = std::move(choices);
-  return f;
-}
-
 // A scene command's registry entry (argv_subcommand false: exec / script /
 // console only).
 template <typename T>

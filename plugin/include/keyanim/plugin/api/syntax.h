@@ -37,6 +37,12 @@ struct FlagSpec {
   bool multi_use = false;  // may be given several times; each use is kept, in order
 };
 
+// A FlagSpec in one expression (designated initialisers are C++20, and
+// aggregate initialisation trips -Wmissing-field-initializers).
+FlagSpec MakeFlag(const std::string& short_name, const std::string& long_name, ArgType type,
+                  const std::string& help, const std::string& default_value = "",
+                  std::vector<std::string> choices = {});
+
 struct ArgSpec {
   std::string name;  // shown in usage, e.g. "model"
   ArgType type = ArgType::kString;
