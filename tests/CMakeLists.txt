@@ -23,7 +23,9 @@ foreach(d ${_test_dirs})
   set(target ${name}_tests)
   file(GLOB srcs CONFIGURE_DEPENDS ${d}/*_test.cc ${d}/*_support.cc)
   add_executable(${target} ${srcs})
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  # core/src: white-box tests of a module's private building blocks (video/background_model.h).
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
+                             ${PROJECT_SOURCE_DIR}/core/src)
   target_link_libraries(${target} PRIVATE keyanim::plugin keyanim_exporter keyanim_core
                         GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json
                         assimp::assimp ${OpenCV_LIBS} keyanim_warnings)

@@ -28,10 +28,12 @@ class Workspace {
   std::unique_ptr<Buffers> buffers_;
 };
 
-// EstimateTranslation over a clip's consecutive frames: Next(frame) is
-// EstimateTranslation(previous frame, frame), exactly, with each frame's
-// derivative images computed once and the scratch matrices reused. The
-// first frame gives {0, 0, 0}.
+// EstimateTranslation over a clip's consecutive frames: Next(frame) is the
+// translation from the previous frame to `frame`, each frame's pyramid and
+// gradients computed once, and each estimate starting from the previous one
+// (a pan is smooth), so shifts beyond EstimateTranslation's reach converge
+// when they change by less than it from frame to frame. The first frame
+// gives {0, 0, 0}.
 class TranslationTracker {
  public:
   TranslationTracker();
@@ -81,6 +83,12 @@ Subtractor MakeSubtractor(const Image& background, int threshold);
 void Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows, Image* mask,
               Workspace* ws);
 Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows);
+// Subtract against the frame-sized window of a larger subtractor (a pan's
+// mosaic) whose top-left pixel is (x, y): frame pixel p meets the
+// subtractor's pixel p + (x, y). x and y are clamped so that the window lies
+// inside the subtractor, which must be at least the frame's size.
+void SubtractAt(const Image& frame, const Subtractor& s, int x, int y, bool suppress_shadows,
+                Image* mask, Workspace* ws);
 // Raises the threshold where the background itself differs from how the
 // video shows it (a sharp edge the codec smears, the horizon line): per
 // pixel, a high percentile of the difference over the sampled frames in
@@ -93,7 +101,7 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
 Image MedianImage(const std::vector<const Image*>& frames);
 
 // A background mosaic: frames registered by their camera offsets (frame
-// pixel p is at mosaic p + offset - origin), per-pixel median of the frames
+// pixel p is at mosaic p + offset + origin), per-pixel median of the frames
 // covering each mosaic pixel.
 struct Mosaic {
   Image image;                        // BGR
@@ -101,9 +109,6 @@ struct Mosaic {
 };
 Mosaic BuildMosaic(const std::vector<const Image*>& frames,
                    const std::vector<std::array<double, 2>>& offsets);
-// The frame-sized window of the mosaic seen at camera offset (x, y), bilinear.
-Image MosaicWindow(const Mosaic& mosaic, double x, double y, int width, int height);
-
 // k-means colour model (Lab, Euclidean): the cluster centres and which one
 // is the animal.
 struct ColorModel {

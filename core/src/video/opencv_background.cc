@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "background_model.h"
@@ -36,6 +37,86 @@ Image MedianImage(const std::vector<const Image*>& frames) {
   return out;
 }
 
+namespace {
+
+// One frame's share of a mosaic row: its pixels shifted (bilinear, weights
+// constant over the frame since the motion is a translation) into `dst`,
+// mosaic columns [*begin, *end); an empty range when it does not cover the row.
+void ShiftedRow(const Image& frame, double fx, double fy, int my, int mw, uint8_t* dst, int* begin,
+                int* end) {
+  const int w = frame.width, h = frame.height;
+  *begin = *end = 0;
+  const double qy = my - fy;  // frame row (continuous index)
+  if (qy < 0 || qy > h - 1) return;
+  const int y0 = std::min(static_cast<int>(qy), h - 1), y1 = std::min(y0 + 1, h - 1);
+  const float wy = static_cast<float>(qy - y0);
+  const int xb = static_cast<int>(std::ceil(fx));
+  const int xe = static_cast<int>(std::floor(fx + w - 1)) + 1;
+  const double qx0 = xb - fx;  // frame column of mosaic column xb
+  const int ix = static_cast<int>(qx0);
+  const float wx = static_cast<float>(qx0 - ix);
+  const uint8_t* r0 = &frame.data[static_cast<size_t>(y0) * w * 3];
+  const uint8_t* r1 = &frame.data[static_cast<size_t>(y1) * w * 3];
+  const int mb = std::max(0, xb), me = std::min(mw, xe);
+  if (me <= mb) return;
+  // Byte j of the mosaic row reads frame byte j + shift and its right
+  // neighbour j + shift + 3; the frame's last column has none and takes its
+  // own value.
+  const int shift = (ix - xb) * 3;
+  int last = me * 3;
+  if (ix + (me - 1 - xb) + 1 > w - 1) last = (me - 1) * 3;
+  auto lerp = [&](int j, int right) {
+    const float top = r0[j + shift] + (r0[right] - r0[j + shift]) * wx;
+    const float bot = r1[j + shift] + (r1[right] - r1[j + shift]) * wx;
+    return static_cast<uint8_t>(top + (bot - top) * wy + 0.5f);
+  };
+  for (int j = mb * 3; j < last; ++j) dst[j] = lerp(j, j + shift + 3);
+  for (int j = last; j < me * 3; ++j) dst[j] = lerp(j, j + shift);
+  *begin = mb, *end = me;
+}
+
+// Per byte j of a mosaic row, the median (element count / 2 of the sorted
+// values, as nth_element gives) of rows[k][j] over the k whose range covers
+// j; 0 where none does. Why not nth_element per pixel: that was ~1 ms a frame
+// of a pan clip. This finds the same value bit by bit, from the top: the
+// median is the largest t with #(values < t) <= count / 2, and each bit's test
+// is one compare-and-count over the covering rows, which vectorises.
+void MedianRow(const std::vector<uint8_t>& rows, int n, int mw, const std::vector<int>& begin,
+               const std::vector<int>& end, uint8_t* out, std::vector<uint8_t>* scratch) {
+  const int bytes = mw * 3;
+  scratch->assign(static_cast<size_t>(bytes) * 3, 0);
+  uint8_t* rank = scratch->data();  // count / 2 (the caller keeps counts under 256)
+  uint8_t* less = rank + bytes;
+  uint8_t* res = less + bytes;
+  std::vector<int> count(bytes, 0);
+  for (int k = 0; k < n; ++k)
+    for (int j = begin[k] * 3; j < end[k] * 3; ++j) ++count[j];
+  for (int j = 0; j < bytes; ++j) rank[j] = static_cast<uint8_t>(count[j] / 2);
+  for (int bit = 128; bit; bit >>= 1) {
+    std::fill(less, less + bytes, 0);
+    for (int k = 0; k < n; ++k) {
+      const uint8_t* v = &rows[static_cast<size_t>(k) * bytes];
+      int j = begin[k] * 3;
+      const int je = end[k] * 3;
+#if CV_SIMD
+      // A lane's comparison is 0xff when true: subtracting it (wrapping;
+      // operator- saturates on 8-bit lanes) adds 1.
+      const cv::v_uint8 b = cv::vx_setall_u8(static_cast<uint8_t>(bit));
+      for (; j + cv::v_uint8::nlanes <= je; j += cv::v_uint8::nlanes) {
+        const cv::v_uint8 lt = cv::vx_load(v + j) < (cv::vx_load(res + j) | b);
+        cv::v_store(less + j, cv::v_sub_wrap(cv::vx_load(less + j), lt));
+      }
+#endif
+      for (; j < je; ++j) less[j] += v[j] < (res[j] | bit);
+    }
+    for (int j = 0; j < bytes; ++j)
+      if (less[j] <= rank[j]) res[j] |= bit;
+  }
+  for (int j = 0; j < bytes; ++j) out[j] = count[j] ? res[j] : 0;
+}
+
+}  // namespace
+
 Mosaic BuildMosaic(const std::vector<const Image*>& frames,
                    const std::vector<std::array<double, 2>>& offsets) {
   const int w = frames.front()->width, h = frames.front()->height;
@@ -49,64 +130,19 @@ Mosaic BuildMosaic(const std::vector<const Image*>& frames,
   const int mw = w + static_cast<int>(std::ceil(max_x) - std::floor(min_x)) + 1;
   const int mh = h + static_cast<int>(std::ceil(max_y) - std::floor(min_y)) + 1;
   m.image = Image::Zeros(mw, mh, 3);
-  const int n = static_cast<int>(frames.size());
-  // Row by row: every frame covering mosaic row `my` is shifted (bilinear,
-  // with weights constant over the frame since the motion is a translation)
-  // into a row buffer, then each pixel takes the median of the frames that
-  // cover it. The buffer is n rows of the mosaic, not n mosaic images.
-  std::vector<uint8_t> rows(static_cast<size_t>(n) * mw * 3);
-  std::vector<int> x_begin(n), x_end(n);
-  std::vector<uint8_t> v(n);
+  // Medians are counted in bytes: SilhouetteOptions::Validate keeps the
+  // samples under 255; a caller passing more gets the first 255.
+  const int n = std::min<int>(static_cast<int>(frames.size()), 255);
+  // Row by row: the buffer is n rows of the mosaic, not n mosaic images.
+  std::vector<uint8_t> rows(static_cast<size_t>(n) * mw * 3), scratch;
+  std::vector<int> begin(n), end(n);
   for (int my = 0; my < mh; ++my) {
-    for (int k = 0; k < n; ++k) {
-      const double fx = offsets[k][0] + m.origin_x, fy = offsets[k][1] + m.origin_y;
-      const double qy = my - fy;  // frame row (continuous index)
-      x_begin[k] = x_end[k] = 0;
-      if (qy < 0 || qy > h - 1) continue;
-      const int y0 = std::min(static_cast<int>(qy), h - 1), y1 = std::min(y0 + 1, h - 1);
-      const double wy = qy - y0;
-      const int xb = static_cast<int>(std::ceil(fx));
-      const int xe = static_cast<int>(std::floor(fx + w - 1)) + 1;
-      const double qx0 = xb - fx;  // frame column of mosaic column xb
-      const int ix = static_cast<int>(qx0);
-      const double wx = qx0 - ix;
-      const uint8_t* r0 = &frames[k]->data[static_cast<size_t>(y0) * w * 3];
-      const uint8_t* r1 = &frames[k]->data[static_cast<size_t>(y1) * w * 3];
-      uint8_t* dst = &rows[(static_cast<size_t>(k) * mw) * 3];
-      for (int mx = std::max(0, xb); mx < std::min(mw, xe); ++mx) {
-        const int a = std::min(ix + (mx - xb), w - 1), b = std::min(a + 1, w - 1);
-        for (int c = 0; c < 3; ++c) {
-          const double top = r0[a * 3 + c] * (1 - wx) + r0[b * 3 + c] * wx;
-          const double bot = r1[a * 3 + c] * (1 - wx) + r1[b * 3 + c] * wx;
-          dst[mx * 3 + c] = static_cast<uint8_t>(top * (1 - wy) + bot * wy + 0.5);
-        }
-      }
-      x_begin[k] = std::max(0, xb), x_end[k] = std::min(mw, xe);
-    }
-    uint8_t* out = &m.image.data[static_cast<size_t>(my) * mw * 3];
-    for (int mx = 0; mx < mw; ++mx) {
-      for (int c = 0; c < 3; ++c) {
-        int count = 0;
-        for (int k = 0; k < n; ++k)
-          if (mx >= x_begin[k] && mx < x_end[k]) v[count++] = rows[(k * mw + mx) * 3 + c];
-        out[mx * 3 + c] = count ? MedianOf(v.data(), count) : 0;
-      }
-    }
+    for (int k = 0; k < n; ++k)
+      ShiftedRow(*frames[k], offsets[k][0] + m.origin_x, offsets[k][1] + m.origin_y, my, mw,
+                 &rows[static_cast<size_t>(k) * mw * 3], &begin[k], &end[k]);
+    MedianRow(rows, n, mw, begin, end, &m.image.data[static_cast<size_t>(my) * mw * 3], &scratch);
   }
   return m;
-}
-
-Image MosaicWindow(const Mosaic& mosaic, double x, double y, int width, int height) {
-  cv::Mat window;
-  // getRectSubPix takes the centre in index coordinates.
-  const cv::Point2f centre(static_cast<float>(x + mosaic.origin_x + (width - 1) / 2.0),
-                           static_cast<float>(y + mosaic.origin_y + (height - 1) / 2.0));
-  cv::getRectSubPix(View(mosaic.image), cv::Size(width, height), centre, window);
-  Image out = Image::Zeros(width, height, 3);
-  for (int r = 0; r < height; ++r)
-    std::memcpy(&out.data[static_cast<size_t>(r) * width * 3], window.ptr(r),
-                static_cast<size_t>(width) * 3);
-  return out;
 }
 
 Result<ColorModel> FitColorModel(const Image& frame, int k, const int hint_bgr[3], int hint_x,

@@ -27,133 +27,7 @@ Image FromMat(const cv::Mat& m) {
   return im;
 }
 
-double WeightedMedian(std::vector<std::pair<double, double>> v) {
-  std::sort(v.begin(), v.end());
-  double total = 0, acc = 0;
-  for (const auto& p : v) total += p.second;
-  for (const auto& p : v)
-    if ((acc += p.second) >= total / 2) return p.first;
-  return v.empty() ? 0 : v.back().first;
-}
-
-// The tile grid of TiledShift for w x h derivative images.
-cv::Size TileSize(int w, int h) {
-  const int nx = w >= 4 * 48 ? 4 : w >= 2 * 48 ? 2 : 1;
-  const int ny = h >= 3 * 48 ? 3 : h >= 2 * 48 ? 2 : 1;
-  return cv::Size(w / nx, h / ny);
-}
-
-// Per-tile phase correlation of the derivative images; see EstimateTranslation.
-// `window`: the Hann window of TileSize. cv::phaseCorrelate may window its
-// inputs in place, so dx / dy are scratch.
-Result<Translation> TiledShift(const cv::Mat dx[2], const cv::Mat dy[2], const cv::Mat& window) {
-  const int w = dx[0].cols, h = dx[0].rows;
-  const cv::Size tile = TileSize(w, h);
-  const int nx = w / tile.width, ny = h / tile.height;
-  std::vector<std::pair<double, double>> xs, ys;
-  double response = 0;
-  try {
-    for (int ty = 0; ty < ny; ++ty)
-      for (int tx = 0; tx < nx; ++tx) {
-        const cv::Rect r(tx * tile.width, ty * tile.height, tile.width, tile.height);
-        double rx = 0, ry = 0;
-        const cv::Point2d sx = cv::phaseCorrelate(dx[0](r), dx[1](r), window, &rx);
-        const cv::Point2d sy = cv::phaseCorrelate(dy[0](r), dy[1](r), window, &ry);
-        xs.push_back({sx.x, rx * rx}), ys.push_back({sy.y, ry * ry});
-        response += (rx + ry) / (2.0 * nx * ny);
-      }
-  } catch (const cv::Exception& e) {
-    return Internal(std::string("phase correlation failed: ") + e.what());
-  }
-  return Translation{WeightedMedian(xs), WeightedMedian(ys), response};
-}
-
 }  // namespace
-
-namespace internal {
-
-// One frame's derivative images and the scratch of one estimate, kept from
-// call to call so a clip's frames neither recompute the previous frame's
-// derivatives nor allocate (and page-fault) fresh frame-sized matrices.
-struct TranslationTracker::State {
-  cv::Mat grey, grey_f, blurred;
-  cv::Mat dx[2], dy[2];      // [0] the previous frame, [1] the current one
-  cv::Mat wdx[2], wdy[2];    // scratch copies handed to phaseCorrelate
-  cv::Mat moved[2], window;  // round 2; the Hann window of the tiles
-  bool has_previous = false;
-
-  void Derivatives(const Image& im, int slot) {
-    if (im.channels == 1) {
-      View(im).convertTo(grey_f, CV_32F);
-    } else {
-      cv::cvtColor(View(im), grey, im.channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
-      grey.convertTo(grey_f, CV_32F);
-    }
-    cv::GaussianBlur(grey_f, blurred, cv::Size(0, 0), 0.7);
-    cv::Sobel(blurred, dx[slot], CV_32F, 1, 0);
-    cv::Sobel(blurred, dy[slot], CV_32F, 0, 1);
-  }
-
-  // EstimateTranslation from slot 0 to slot 1.
-  Result<Translation> Estimate() {
-    const cv::Size tile = TileSize(dx[0].cols, dx[0].rows);
-    if (window.size() != tile) {
-      // The Hann window removes the tile edges, which would pull peaks to zero.
-      cv::createHanningWindow(window, tile, CV_32F);
-    }
-    for (int i = 0; i < 2; ++i) dx[i].copyTo(wdx[i]), dy[i].copyTo(wdy[i]);
-    // Two rounds: phaseCorrelate's sub-pixel centroid is biased towards whole
-    // pixels (3.5 px reads as ~3.3), so the second round measures the small
-    // residual after undoing the first estimate, where the bias is negligible.
-    // Round 2 sees the images as round 1 left them (phaseCorrelate windows
-    // its inputs in place when the tile is a DFT size), as it always has.
-    KEYANIM_ASSIGN_OR_RETURN(Translation t, TiledShift(wdx, wdy, window));
-    const cv::Matx23d undo(1, 0, t.dx, 0, 1, t.dy);
-    cv::warpAffine(wdx[1], moved[0], undo, wdx[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                   cv::BORDER_REPLICATE);
-    cv::warpAffine(wdy[1], moved[1], undo, wdy[1].size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                   cv::BORDER_REPLICATE);
-    const cv::Mat rdx[2] = {wdx[0], moved[0]}, rdy[2] = {wdy[0], moved[1]};
-    KEYANIM_ASSIGN_OR_RETURN(Translation r, TiledShift(rdx, rdy, window));
-    return Translation{t.dx + r.dx, t.dy + r.dy, t.response};
-  }
-};
-
-TranslationTracker::TranslationTracker() : state_(std::make_unique<State>()) {}
-TranslationTracker::~TranslationTracker() = default;
-
-Result<Translation> TranslationTracker::Next(const Image& frame) {
-  State& s = *state_;
-  if (!s.has_previous) {
-    s.Derivatives(frame, 0);
-    s.has_previous = true;
-    return Translation{0, 0, 0};
-  }
-  if (frame.width != s.dx[0].cols || frame.height != s.dx[0].rows)
-    return InvalidArgument("TranslationTracker: frame size changed");
-  s.Derivatives(frame, 1);
-  Result<Translation> t = s.Estimate();
-  std::swap(s.dx[0], s.dx[1]), std::swap(s.dy[0], s.dy[1]);
-  return t;
-}
-
-}  // namespace internal
-
-Result<Translation> EstimateTranslation(const Image& from, const Image& to) {
-  if (from.width != to.width || from.height != to.height || from.empty())
-    return InvalidArgument("EstimateTranslation: images of different sizes (" +
-                           std::to_string(from.width) + "x" + std::to_string(from.height) + " vs " +
-                           std::to_string(to.width) + "x" + std::to_string(to.height) + ")");
-  // Why not one phase correlation of the whole frames: a tracked animal
-  // stays put while the background slides, and a striped ground carries no
-  // horizontal information, so the whole-frame peak is often the wrong one.
-  // Instead: tiles (the animal spoils only a few), x from the correlation of
-  // the x-derivatives and y from the y-derivatives (a tile without texture
-  // along an axis has a weak peak on it), and the response-weighted median.
-  internal::TranslationTracker tracker;
-  KEYANIM_RETURN_IF_ERROR(tracker.Next(from).status());
-  return tracker.Next(to);
-}
 
 MaskMoments ComputeMaskMoments(const Image& mask) {
   MaskMoments m;
@@ -378,55 +252,70 @@ Image CleanMask(const Image& mask, double max_hole_fraction) {
 
 namespace {
 
+// Where frame pixel (x, y) meets the subtractor: at its pixel (x + x, y + y).
+struct Origin {
+  int x = 0, y = 0;
+};
+
+// Offset of frame row y's first pixel in a subtractor image of `channels`.
+size_t At(const Image& im, Origin o, int y, int channels) {
+  return (static_cast<size_t>(y + o.y) * im.width + o.x) * channels;
+}
+
 // Largest per-channel distance of `frame` to the background's 3x3 range.
 // The range, not the pixel itself: the video's compression (4:2:0 chroma,
 // blocking) moves sharp background edges by a pixel, which would otherwise
 // light up every edge of the plate.
-void Difference(const Image& frame, const internal::Subtractor& s, cv::Mat* diff) {
+void Difference(const Image& frame, const internal::Subtractor& s, Origin o, cv::Mat* diff) {
   diff->create(frame.height, frame.width, CV_8U);
-  const uint8_t* f = frame.data.data();
-  const uint8_t* lo = s.lo.data.data();
-  const uint8_t* hi = s.hi.data.data();
-  uint8_t* d = diff->ptr<uint8_t>(0);
-  const size_t n = static_cast<size_t>(frame.width) * frame.height;
-  // One pass, no 3-channel temporaries: 0 inside the range. Saturating
-  // differences: max(f - hi, lo - f, 0) per channel is exactly the scalar rule.
-  size_t i = 0;
+  const int n = frame.width;
+  for (int y = 0; y < frame.height; ++y) {
+    const uint8_t* f = &frame.data[static_cast<size_t>(y) * n * 3];
+    const uint8_t* lo = &s.lo.data[At(s.lo, o, y, 3)];
+    const uint8_t* hi = &s.hi.data[At(s.hi, o, y, 3)];
+    uint8_t* d = diff->ptr<uint8_t>(y);
+    // One pass, no 3-channel temporaries: 0 inside the range. Saturating
+    // differences: max(f - hi, lo - f, 0) per channel is exactly the scalar rule.
+    int i = 0;
 #if CV_SIMD
-  constexpr size_t kLanes = cv::v_uint8::nlanes;
-  for (; i + kLanes <= n; i += kLanes, f += 3 * kLanes, lo += 3 * kLanes, hi += 3 * kLanes) {
-    cv::v_uint8 f0, f1, f2, l0, l1, l2, h0, h1, h2;
-    cv::v_load_deinterleave(f, f0, f1, f2);
-    cv::v_load_deinterleave(lo, l0, l1, l2);
-    cv::v_load_deinterleave(hi, h0, h1, h2);
-    const cv::v_uint8 m0 = cv::v_max(f0 - h0, l0 - f0), m1 = cv::v_max(f1 - h1, l1 - f1),
-                      m2 = cv::v_max(f2 - h2, l2 - f2);
-    cv::v_store(d + i, cv::v_max(m0, cv::v_max(m1, m2)));
-  }
+    constexpr int kLanes = cv::v_uint8::nlanes;
+    for (; i + kLanes <= n; i += kLanes, f += 3 * kLanes, lo += 3 * kLanes, hi += 3 * kLanes) {
+      cv::v_uint8 f0, f1, f2, l0, l1, l2, h0, h1, h2;
+      cv::v_load_deinterleave(f, f0, f1, f2);
+      cv::v_load_deinterleave(lo, l0, l1, l2);
+      cv::v_load_deinterleave(hi, h0, h1, h2);
+      const cv::v_uint8 m0 = cv::v_max(f0 - h0, l0 - f0), m1 = cv::v_max(f1 - h1, l1 - f1),
+                        m2 = cv::v_max(f2 - h2, l2 - f2);
+      cv::v_store(d + i, cv::v_max(m0, cv::v_max(m1, m2)));
+    }
 #endif
-  for (; i < n; ++i, f += 3, lo += 3, hi += 3) {
-    int m = 0;
-    for (int c = 0; c < 3; ++c) m = std::max({m, f[c] - hi[c], lo[c] - f[c]});
-    d[i] = static_cast<uint8_t>(m);
+    for (; i < n; ++i, f += 3, lo += 3, hi += 3) {
+      int m = 0;
+      for (int c = 0; c < 3; ++c) m = std::max({m, f[c] - hi[c], lo[c] - f[c]});
+      d[i] = static_cast<uint8_t>(m);
+    }
   }
 }
 
 // Pixels that are a darker copy of the background (a cast shadow) get 0.
-void SuppressShadows(const Image& frame, const internal::Subtractor& s, cv::Mat* diff) {
-  const uint8_t* t = s.threshold.data.data();
-  uint8_t* d = diff->ptr<uint8_t>(0);
-  const size_t n = static_cast<size_t>(frame.width) * frame.height;
-  for (size_t i = 0; i < n; ++i) {
-    if (d[i] <= t[i]) continue;
-    const uint8_t* f = &frame.data[3 * i];
-    const uint8_t* b = &s.background.data[3 * i];
-    const int bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
-    const int fb = f[0] * b[0] + f[1] * b[1] + f[2] * b[2];
-    const double r = bb > 0 ? static_cast<double>(fb) / bb : 0;
-    if (r <= 0.35 || r >= 0.95) continue;
-    double e = 0;  // distance from the darkened background colour
-    for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(f[c] - r * b[c]));
-    if (e < 0.25 * t[i] * r + 3) d[i] = 0;
+void SuppressShadows(const Image& frame, const internal::Subtractor& s, Origin o, cv::Mat* diff) {
+  for (int y = 0; y < frame.height; ++y) {
+    const uint8_t* t = &s.threshold.data[At(s.threshold, o, y, 1)];
+    const uint8_t* bg = &s.background.data[At(s.background, o, y, 3)];
+    const uint8_t* fr = &frame.data[static_cast<size_t>(y) * frame.width * 3];
+    uint8_t* d = diff->ptr<uint8_t>(y);
+    for (int i = 0; i < frame.width; ++i) {
+      if (d[i] <= t[i]) continue;
+      const uint8_t* f = fr + 3 * i;
+      const uint8_t* b = bg + 3 * i;
+      const int bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+      const int fb = f[0] * b[0] + f[1] * b[1] + f[2] * b[2];
+      const double r = bb > 0 ? static_cast<double>(fb) / bb : 0;
+      if (r <= 0.35 || r >= 0.95) continue;
+      double e = 0;  // distance from the darkened background colour
+      for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(f[c] - r * b[c]));
+      if (e < 0.25 * t[i] * r + 3) d[i] = 0;
+    }
   }
 }
 
@@ -434,25 +323,27 @@ void SuppressShadows(const Image& frame, const internal::Subtractor& s, cv::Mat*
 // to the animal when more than half of it is animal, i.e. when its
 // difference exceeds half of its neighbours' strongest (the pure animal
 // next to it). A fixed threshold alone grows the outline by a pixel.
-void Threshold(const cv::Mat& diff, const Image& threshold, cv::Mat* local, Image* mask) {
+void Threshold(const cv::Mat& diff, const Image& threshold, Origin o, cv::Mat* local, Image* mask) {
   cv::dilate(diff, *local, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   if (mask->width != diff.cols || mask->height != diff.rows || mask->channels != 1)
     *mask = Image::Zeros(diff.cols, diff.rows, 1);
-  const uint8_t* d = diff.ptr<uint8_t>(0);
-  const uint8_t* m = local->ptr<uint8_t>(0);
-  const uint8_t* t = threshold.data.data();
-  uint8_t* out = mask->data.data();
-  const size_t n = mask->data.size();
-  size_t i = 0;
+  const int n = diff.cols;
+  for (int y = 0; y < diff.rows; ++y) {
+    const uint8_t* d = diff.ptr<uint8_t>(y);
+    const uint8_t* m = local->ptr<uint8_t>(y);
+    const uint8_t* t = &threshold.data[At(threshold, o, y, 1)];
+    uint8_t* out = &mask->data[static_cast<size_t>(y) * n];
+    int i = 0;
 #if CV_SIMD
-  // 2 * d saturated at 255 is >= m exactly when 2 * d is (m <= 255).
-  constexpr size_t kLanes = cv::v_uint8::nlanes;
-  for (; i + kLanes <= n; i += kLanes) {
-    const cv::v_uint8 dv = cv::v_load(d + i);
-    cv::v_store(out + i, (dv > cv::v_load(t + i)) & ((dv + dv) >= cv::v_load(m + i)));
-  }
+    // 2 * d saturated at 255 is >= m exactly when 2 * d is (m <= 255).
+    constexpr int kLanes = cv::v_uint8::nlanes;
+    for (; i + kLanes <= n; i += kLanes) {
+      const cv::v_uint8 dv = cv::v_load(d + i);
+      cv::v_store(out + i, (dv > cv::v_load(t + i)) & ((dv + dv) >= cv::v_load(m + i)));
+    }
 #endif
-  for (; i < n; ++i) out[i] = d[i] > t[i] && 2 * d[i] >= m[i] ? 255 : 0;
+    for (; i < n; ++i) out[i] = d[i] > t[i] && 2 * d[i] >= m[i] ? 255 : 0;
+  }
 }
 
 }  // namespace
@@ -475,10 +366,18 @@ Subtractor MakeSubtractor(const Image& background, int threshold) {
 
 void Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows, Image* mask,
               Workspace* ws) {
+  SubtractAt(frame, s, 0, 0, suppress_shadows, mask, ws);
+}
+
+void SubtractAt(const Image& frame, const Subtractor& s, int x, int y, bool suppress_shadows,
+                Image* mask, Workspace* ws) {
   Workspace::Buffers& b = ws->buffers();
-  Difference(frame, s, &b.diff);
-  if (suppress_shadows) SuppressShadows(frame, s, &b.diff);
-  Threshold(b.diff, s.threshold, &b.local, mask);
+  // Clamped, so a caller's rounding can never read outside the subtractor.
+  const Origin o{std::clamp(x, 0, std::max(0, s.lo.width - frame.width)),
+                 std::clamp(y, 0, std::max(0, s.lo.height - frame.height))};
+  Difference(frame, s, o, &b.diff);
+  if (suppress_shadows) SuppressShadows(frame, s, o, &b.diff);
+  Threshold(b.diff, s.threshold, o, &b.local, mask);
 }
 
 Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows) {
@@ -505,8 +404,8 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
   Image raw;
   PixelBox around;
   for (size_t k = 0; k < frames.size(); ++k) {
-    Difference(*frames[k], first, &diffs[k]);
-    Threshold(diffs[k], first.threshold, &b.local, &raw);
+    Difference(*frames[k], first, Origin{}, &diffs[k]);
+    Threshold(diffs[k], first.threshold, Origin{}, &b.local, &raw);
     const CleanedMask c = CleanMaskNear(raw, max_hole_fraction, around, &ws);
     around = NearBox(c.moments, raw.width, raw.height);
     // The dilation is zero but within 3 pixels of the mask's box: dilate

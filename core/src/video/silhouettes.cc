@@ -75,7 +75,7 @@ struct Plan {
   SilhouetteMethod method = SilhouetteMethod::kBackground;
   std::string background_path;      // given background, if any
   Image background;                 // fixed camera: given or median
-  internal::Subtractor subtractor;  // fixed camera: the background prepared for subtraction
+  internal::Subtractor subtractor;  // the background (or pan mosaic) prepared for subtraction
   internal::Mosaic mosaic;          // pan
   internal::ColorModel color;       // color (fitted on frame 0 in the second pass)
   bool color_fitted = false;
@@ -194,6 +194,12 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   std::vector<Offset> sample_offsets;
   for (int i : sampler.indices()) sample_offsets.push_back(plan->offsets[i]);
   plan->mosaic = internal::BuildMosaic(sampler.Frames(), sample_offsets);
+  // The mosaic is a median of many registered frames, cleaner than one
+  // frame: the quiet threshold holds over it (measured on the pan clips, 16
+  // instead of 20 raises the worst mean IoU from 0.86 to 0.88).
+  plan->subtractor = internal::MakeSubtractor(plan->mosaic.image, options.quiet_threshold > 0
+                                                                      ? options.quiet_threshold
+                                                                      : options.diff_threshold);
   return Status::Ok();
 }
 
@@ -210,11 +216,13 @@ Status Segment(const Image& frame, int index, const SilhouetteOptions& options, 
       plan->raw = internal::ColorMask(frame, plan->color);
       return Status::Ok();
     case SilhouetteMethod::kPan: {
+      // The window at the nearest whole pixel: the subtraction's 3x3 range
+      // absorbs the half pixel, and no frame-sized resampling is needed.
       const Offset& o = plan->offsets[index];
-      const Image window =
-          internal::MosaicWindow(plan->mosaic, o[0], o[1], frame.width, frame.height);
-      KEYANIM_ASSIGN_OR_RETURN(plan->raw, SubtractBackground(frame, window, options.diff_threshold,
-                                                             options.suppress_shadows));
+      internal::SubtractAt(frame, plan->subtractor,
+                           static_cast<int>(std::lround(o[0] + plan->mosaic.origin_x)),
+                           static_cast<int>(std::lround(o[1] + plan->mosaic.origin_y)),
+                           options.suppress_shadows, &plan->raw, &plan->workspace);
       return Status::Ok();
     }
     default:
@@ -330,7 +338,9 @@ Status SilhouetteOptions::Validate() const {
   if (quiet_threshold < 0 || quiet_threshold > 254) return bad("quiet threshold must be in 0..254");
   if (!(min_area_fraction >= 0) || min_area_fraction >= 1) return bad("min area fraction");
   if (!(max_hole_fraction >= 0)) return bad("max hole fraction must be >= 0");
-  if (background_samples < 3) return bad("background samples must be >= 3");
+  // The sampler holds up to 2n - 1 frames; the mosaic counts them in bytes.
+  if (background_samples < 3 || background_samples > 127)
+    return bad("background samples must be in 3..127");
   for (int c : hint_color)
     if (c > 255) return bad("hint colour components must be in 0..255");
   if (method == SilhouetteMethod::kPan && !background_path.empty())

@@ -98,6 +98,16 @@ TEST(EstimateTranslation, IgnoresAStaticObjectOverAMovingBackground) {
   EXPECT_NEAR(t->dy, 1, 0.3);
 }
 
+TEST(EstimateTranslation, ReachesAFifteenPixelPanFromRest) {
+  // The documented reach: 2 px at the coarsest of the 4 levels is 16 px.
+  const Image from = TextureImage(320, 180, 0, 0), to = TextureImage(320, 180, -15, 6);
+  Result<Translation> t = EstimateTranslation(from, to);
+  ASSERT_TRUE(t.ok());
+  EXPECT_NEAR(t->dx, 15, 0.15);
+  EXPECT_NEAR(t->dy, -6, 0.15);
+  EXPECT_GT(t->response, 0.9) << "every tile of a pure translation agrees";
+}
+
 TEST(EstimateTranslation, RejectsDifferentSizes) {
   EXPECT_FALSE(EstimateTranslation(Image::Zeros(10, 10, 3), Image::Zeros(12, 10, 3)).ok());
 }

@@ -11,9 +11,12 @@
 namespace keyanim {
 
 // Translation that maps `from` onto `to`: content at pixel p of `from` is at
-// p + (dx, dy) in `to` (sub-pixel, by phase correlation with a Hann window).
-// `response` in [0, 1] is the correlation peak's strength. InvalidArgument on
-// differing sizes.
+// p + (dx, dy) in `to`, frame pixels, sub-pixel. It is the motion of most of
+// the frame (the background in a tracking shot), robust to an object that
+// covers under half of it: coarse-to-fine Lucas-Kanade per tile, the tiles'
+// median. Shifts up to ~16 px (2 px at the coarsest of 4 levels) converge
+// from zero. `response` in [0, 1] is the fraction of tiles whose own step
+// agrees with the median within 0.5 px. InvalidArgument on differing sizes.
 struct Translation {
   double dx = 0, dy = 0;
   double response = 0;

@@ -62,7 +62,9 @@ struct SilhouetteOptions {
   // background differently from the given image: a codec-smeared horizon),
   // and a pixel is foreground when its difference exceeds
   // max(quiet_threshold, noise floor + 3); the first look at the frames
-  // uses diff_threshold. 0: diff_threshold everywhere, no noise floor.
+  // uses diff_threshold. Pan: the threshold against the mosaic (a median of
+  // many registered frames, no noise floor). 0: diff_threshold everywhere,
+  // no noise floor.
   int quiet_threshold = 16;
   // Treat darker-but-same-colour pixels as cast shadows (background).
   bool suppress_shadows = false;
@@ -71,7 +73,8 @@ struct SilhouetteOptions {
   // Holes (background regions enclosed by the mask) smaller than this
   // fraction of the mask's area are filled.
   double max_hole_fraction = 0.01;
-  // Frames sampled (evenly over the clip) for the median background / mosaic.
+  // Frames sampled (evenly over the clip) for the median background / mosaic:
+  // between n and 2n - 1 are kept. 3..127.
   int background_samples = 48;
   // kAuto: a camera moving more than this many pixels over the clip is a pan.
   double pan_min_motion_px = 2.0;
