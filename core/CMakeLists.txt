@@ -4,6 +4,8 @@ file(GLOB_RECURSE KEYANIM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_library(keyanim_core STATIC ${KEYANIM_CORE_SOURCES})
 add_library(keyanim::core ALIAS keyanim_core)
 target_include_directories(keyanim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Private headers shared across modules (base/lanes.h): "base/...", "video/...".
+target_include_directories(keyanim_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(keyanim_core
   PUBLIC Eigen3::Eigen
   PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json keyanim_warnings)

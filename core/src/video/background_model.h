@@ -94,8 +94,9 @@ void SubtractAt(const Image& frame, const Subtractor& s, int x, int y, bool supp
 // pixel, a high percentile of the difference over the sampled frames in
 // which the pixel is away from the animal (found with `first_threshold`), plus
 // a small margin. Pixels the animal always covers keep the base threshold.
+// Frames are shared out over `lanes` threads (the result does not depend on it).
 void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
-                     double max_hole_fraction, Subtractor* s);
+                     double max_hole_fraction, Subtractor* s, int lanes = 1);
 
 // Per-pixel median (per channel) of same-sized BGR frames.
 Image MedianImage(const std::vector<const Image*>& frames);
@@ -107,8 +108,9 @@ struct Mosaic {
   Image image;                        // BGR
   double origin_x = 0, origin_y = 0;  // mosaic coordinates of camera offset (0, 0)
 };
+// Rows are shared out over `lanes` threads (the result does not depend on it).
 Mosaic BuildMosaic(const std::vector<const Image*>& frames,
-                   const std::vector<std::array<double, 2>>& offsets);
+                   const std::vector<std::array<double, 2>>& offsets, int lanes = 1);
 // k-means colour model (Lab, Euclidean): the cluster centres and which one
 // is the animal.
 struct ColorModel {

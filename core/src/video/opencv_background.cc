@@ -5,10 +5,11 @@
 #include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
-#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "background_model.h"
+#include "base/lanes.h"
+#include "opencv_rank_select.h"
 
 namespace keyanim::internal {
 namespace {
@@ -77,48 +78,27 @@ void ShiftedRow(const Image& frame, double fx, double fy, int my, int mw, uint8_
 
 // Per byte j of a mosaic row, the median (element count / 2 of the sorted
 // values, as nth_element gives) of rows[k][j] over the k whose range covers
-// j; 0 where none does. Why not nth_element per pixel: that was ~1 ms a frame
-// of a pan clip. This finds the same value bit by bit, from the top: the
-// median is the largest t with #(values < t) <= count / 2, and each bit's test
-// is one compare-and-count over the covering rows, which vectorises.
+// j; 0 where none does.
 void MedianRow(const std::vector<uint8_t>& rows, int n, int mw, const std::vector<int>& begin,
                const std::vector<int>& end, uint8_t* out, std::vector<uint8_t>* scratch) {
   const int bytes = mw * 3;
-  scratch->assign(static_cast<size_t>(bytes) * 3, 0);
-  uint8_t* rank = scratch->data();  // count / 2 (the caller keeps counts under 256)
-  uint8_t* less = rank + bytes;
-  uint8_t* res = less + bytes;
-  std::vector<int> count(bytes, 0);
-  for (int k = 0; k < n; ++k)
-    for (int j = begin[k] * 3; j < end[k] * 3; ++j) ++count[j];
-  for (int j = 0; j < bytes; ++j) rank[j] = static_cast<uint8_t>(count[j] / 2);
-  for (int bit = 128; bit; bit >>= 1) {
-    std::fill(less, less + bytes, 0);
-    for (int k = 0; k < n; ++k) {
-      const uint8_t* v = &rows[static_cast<size_t>(k) * bytes];
-      int j = begin[k] * 3;
-      const int je = end[k] * 3;
-#if CV_SIMD
-      // A lane's comparison is 0xff when true: subtracting it (wrapping;
-      // operator- saturates on 8-bit lanes) adds 1.
-      const cv::v_uint8 b = cv::vx_setall_u8(static_cast<uint8_t>(bit));
-      for (; j + cv::v_uint8::nlanes <= je; j += cv::v_uint8::nlanes) {
-        const cv::v_uint8 lt = cv::vx_load(v + j) < (cv::vx_load(res + j) | b);
-        cv::v_store(less + j, cv::v_sub_wrap(cv::vx_load(less + j), lt));
-      }
-#endif
-      for (; j < je; ++j) less[j] += v[j] < (res[j] | bit);
-    }
-    for (int j = 0; j < bytes; ++j)
-      if (less[j] <= rank[j]) res[j] |= bit;
+  std::vector<int> count(bytes, 0), b(n), e(n);
+  std::vector<const uint8_t*> values(n);
+  for (int k = 0; k < n; ++k) {
+    values[k] = &rows[static_cast<size_t>(k) * bytes], b[k] = begin[k] * 3, e[k] = end[k] * 3;
+    for (int j = b[k]; j < e[k]; ++j) ++count[j];
   }
-  for (int j = 0; j < bytes; ++j) out[j] = count[j] ? res[j] : 0;
+  std::vector<uint8_t> rank(bytes);
+  for (int j = 0; j < bytes; ++j) rank[j] = static_cast<uint8_t>(count[j] / 2);
+  SelectRank(values, b, e, rank.data(), bytes, out, scratch);
+  for (int j = 0; j < bytes; ++j)
+    if (!count[j]) out[j] = 0;
 }
 
 }  // namespace
 
 Mosaic BuildMosaic(const std::vector<const Image*>& frames,
-                   const std::vector<std::array<double, 2>>& offsets) {
+                   const std::vector<std::array<double, 2>>& offsets, int lanes) {
   const int w = frames.front()->width, h = frames.front()->height;
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
   for (const auto& o : offsets) {
@@ -133,15 +113,17 @@ Mosaic BuildMosaic(const std::vector<const Image*>& frames,
   // Medians are counted in bytes: SilhouetteOptions::Validate keeps the
   // samples under 255; a caller passing more gets the first 255.
   const int n = std::min<int>(static_cast<int>(frames.size()), 255);
-  // Row by row: the buffer is n rows of the mosaic, not n mosaic images.
-  std::vector<uint8_t> rows(static_cast<size_t>(n) * mw * 3), scratch;
-  std::vector<int> begin(n), end(n);
-  for (int my = 0; my < mh; ++my) {
-    for (int k = 0; k < n; ++k)
-      ShiftedRow(*frames[k], offsets[k][0] + m.origin_x, offsets[k][1] + m.origin_y, my, mw,
-                 &rows[static_cast<size_t>(k) * mw * 3], &begin[k], &end[k]);
-    MedianRow(rows, n, mw, begin, end, &m.image.data[static_cast<size_t>(my) * mw * 3], &scratch);
-  }
+  // Row by row: each lane's buffer is n rows of the mosaic, not n mosaic images.
+  RunLanes(std::max(1, lanes), [&](int lane) {
+    std::vector<uint8_t> rows(static_cast<size_t>(n) * mw * 3), scratch;
+    std::vector<int> begin(n), end(n);
+    for (int my = lane; my < mh; my += std::max(1, lanes)) {
+      for (int k = 0; k < n; ++k)
+        ShiftedRow(*frames[k], offsets[k][0] + m.origin_x, offsets[k][1] + m.origin_y, my, mw,
+                   &rows[static_cast<size_t>(k) * mw * 3], &begin[k], &end[k]);
+      MedianRow(rows, n, mw, begin, end, &m.image.data[static_cast<size_t>(my) * mw * 3], &scratch);
+    }
+  });
   return m;
 }
 

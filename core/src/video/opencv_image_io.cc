@@ -1,12 +1,11 @@
 // OpenCV adapter for core's Image: one of the few files that include OpenCV.
+#include <cstring>
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/image.h"
-
-#include <cstring>
-#include <filesystem>
 
 namespace keyanim {
 

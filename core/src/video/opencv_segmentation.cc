@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "background_model.h"
+#include "base/lanes.h"
 #include "keyanim/video/segmentation.h"
+#include "opencv_rank_select.h"
 
 namespace keyanim {
 namespace {
@@ -387,53 +389,76 @@ Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows) {
   return mask;
 }
 
+namespace {
+
+// The first look at one frame for LearnNoiseFloor: its difference to the
+// background, and `near` (255) wherever the animal is (the first pass's
+// cleaned mask grown by 3 pixels), where the difference is set to 255 so that
+// it sorts after every pixel that counts.
+void DifferenceAwayFromAnimal(const Image& frame, const Subtractor& first, double max_hole_fraction,
+                              Workspace* ws, PixelBox* around, cv::Mat* diff, cv::Mat* near) {
+  static const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7));
+  Workspace::Buffers& b = ws->buffers();
+  Image raw;
+  Difference(frame, first, Origin{}, diff);
+  *near = cv::Mat::zeros(diff->rows, diff->cols, CV_8U);
+  Threshold(*diff, first.threshold, Origin{}, &b.local, &raw);
+  const CleanedMask c = CleanMaskNear(raw, max_hole_fraction, *around, ws);
+  *around = NearBox(c.moments, raw.width, raw.height);
+  if (c.moments.area == 0) return;
+  // The dilation is zero but within 3 pixels of the mask's box: dilate
+  // only there (the ROI's neighbours outside it are the mask's zeros).
+  const Image full = FullMask(c, raw.width, raw.height);
+  const MaskMoments& m = c.moments;
+  const cv::Rect roi = cv::Rect(m.box_x - 3, m.box_y - 3, m.box_width + 6, m.box_height + 6) &
+                       cv::Rect(0, 0, raw.width, raw.height);
+  cv::Mat in_roi = (*near)(roi);
+  cv::dilate(View(full)(roi), in_roi, grow);
+  (*diff)(roi).setTo(255, in_roi);
+}
+
+}  // namespace
+
 void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
-                     double max_hole_fraction, Subtractor* s) {
+                     double max_hole_fraction, Subtractor* s, int lanes) {
   constexpr double kPercentile = 0.75;  // robust to frames where a leg was missed
   constexpr int kMargin = 3, kMaxThreshold = 60, kMinSamples = 3;
-  const size_t px = s->threshold.data.size();
+  const int px = static_cast<int>(s->threshold.data.size());
+  const int n = std::min<int>(static_cast<int>(frames.size()), 255);  // counted in bytes
+  lanes = std::max(1, lanes);
   Subtractor first = *s;
   std::fill(first.threshold.data.begin(), first.threshold.data.end(),
             static_cast<uint8_t>(std::clamp(first_threshold, 0, 255)));
-  // Away from the animal: outside its first-pass mask grown by 3 pixels (the
-  // outline pixels the first pass missed must not count as background).
-  const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7));
-  std::vector<cv::Mat> diffs(frames.size()), near(frames.size());
-  Workspace ws;
-  Workspace::Buffers& b = ws.buffers();
-  Image raw;
-  PixelBox around;
-  for (size_t k = 0; k < frames.size(); ++k) {
-    Difference(*frames[k], first, Origin{}, &diffs[k]);
-    Threshold(diffs[k], first.threshold, Origin{}, &b.local, &raw);
-    const CleanedMask c = CleanMaskNear(raw, max_hole_fraction, around, &ws);
-    around = NearBox(c.moments, raw.width, raw.height);
-    // The dilation is zero but within 3 pixels of the mask's box: dilate
-    // only there (the ROI's neighbours outside it are the mask's zeros).
-    near[k] = cv::Mat::zeros(raw.height, raw.width, CV_8U);
-    if (c.moments.area == 0) continue;
-    const Image full = FullMask(c, raw.width, raw.height);
-    const MaskMoments& m = c.moments;
-    const cv::Rect roi = cv::Rect(m.box_x - 3, m.box_y - 3, m.box_width + 6, m.box_height + 6) &
-                         cv::Rect(0, 0, raw.width, raw.height);
-    cv::dilate(View(full)(roi), near[k](roi), grow);
+  std::vector<cv::Mat> diffs(n), near(n);
+  RunLanes(lanes, [&](int l) {
+    Workspace ws;
+    PixelBox around;
+    for (int k = l; k < n; k += lanes)
+      DifferenceAwayFromAnimal(*frames[k], first, max_hole_fraction, &ws, &around, &diffs[k],
+                               &near[k]);
+  });
+  // Per pixel, the kPercentile rank among the frames where the animal is
+  // away (their 255s sort after it). Most background pixels sit inside
+  // their 3x3 range in most frames: the value is then 0.
+  std::vector<uint8_t> count(px, 0), rank(px, 0), value(px);
+  for (int k = 0; k < n; ++k) {
+    const uint8_t* m = near[k].ptr<uint8_t>(0);
+    for (int i = 0; i < px; ++i) count[i] += m[i] == 0;
   }
-  std::vector<uint8_t> v(frames.size());
-  for (size_t i = 0; i < px; ++i) {
-    size_t count = 0;
-    for (size_t k = 0; k < frames.size(); ++k)
-      if (!near[k].data[i]) v[count++] = diffs[k].data[i];
-    if (count < kMinSamples) continue;
-    const size_t at = static_cast<size_t>(kPercentile * (count - 1));
-    // Most background pixels sit inside their 3x3 range in most frames
-    // (difference 0): more than `at` zeros make the percentile 0.
-    const size_t zeros = static_cast<size_t>(std::count(v.begin(), v.begin() + count, 0));
-    int value = 0;
-    if (zeros <= at) {
-      std::nth_element(v.begin(), v.begin() + at, v.begin() + count);
-      value = v[at];
-    }
-    const int t = std::min(kMaxThreshold, value + kMargin);
+  for (int i = 0; i < px; ++i)
+    if (count[i] >= kMinSamples) rank[i] = static_cast<uint8_t>(kPercentile * (count[i] - 1));
+  RunLanes(lanes, [&](int l) {
+    const int i0 = static_cast<int>(static_cast<int64_t>(px) * l / lanes);
+    const int i1 = static_cast<int>(static_cast<int64_t>(px) * (l + 1) / lanes);
+    std::vector<const uint8_t*> values(n);
+    for (int k = 0; k < n; ++k) values[k] = diffs[k].ptr<uint8_t>(0) + i0;
+    std::vector<uint8_t> scratch;
+    SelectRank(values, std::vector<int>(n, 0), std::vector<int>(n, i1 - i0), &rank[i0], i1 - i0,
+               &value[i0], &scratch);
+  });
+  for (int i = 0; i < px; ++i) {
+    if (count[i] < kMinSamples) continue;
+    const int t = std::min(kMaxThreshold, value[i] + kMargin);
     s->threshold.data[i] = static_cast<uint8_t>(std::max<int>(s->threshold.data[i], t));
   }
 }

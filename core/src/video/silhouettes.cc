@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "background_model.h"
+#include "base/lanes.h"
 #include "frame_prefetch.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/frame_source.h"
@@ -23,10 +26,14 @@ using Offset = std::array<double, 2>;
 // Keeps between n and 2n frames evenly spread over a clip of unknown length:
 // every `stride`-th frame is kept, and when 2n are held every other one is
 // dropped and the stride doubles. Memory is bounded by 2n frames.
+// Frames are shared with the frame cache, not copied: a pan clip that fits
+// the cache is held once.
+using SharedFrame = std::shared_ptr<const Image>;
+
 class FrameSampler {
  public:
   explicit FrameSampler(int n) : n_(n) {}
-  void Add(int index, const Image& frame) {
+  void Add(int index, const SharedFrame& frame) {
     if (index % stride_ != 0) return;
     frames_.push_back(frame), indices_.push_back(index);
     if (static_cast<int>(frames_.size()) < 2 * n_) return;
@@ -40,14 +47,14 @@ class FrameSampler {
   }
   std::vector<const Image*> Frames() const {
     std::vector<const Image*> out;
-    for (const Image& f : frames_) out.push_back(&f);
+    for (const SharedFrame& f : frames_) out.push_back(f.get());
     return out;
   }
   const std::vector<int>& indices() const { return indices_; }
 
  private:
   int n_, stride_ = 1;
-  std::vector<Image> frames_;
+  std::vector<SharedFrame> frames_;
   std::vector<int> indices_;
 };
 
@@ -56,10 +63,10 @@ struct FrameCache {
   int64_t budget = 0, bytes = 0;
   bool complete = true;    // false once a frame did not fit: decode again
   bool whole_clip = true;  // false: only the clip's first frames, the source continues
-  std::vector<Image> frames;
-  void Add(const Image& f) {
+  std::vector<SharedFrame> frames;
+  void Add(const SharedFrame& f) {
     if (!complete) return;
-    bytes += static_cast<int64_t>(f.data.size());
+    bytes += static_cast<int64_t>(f->data.size());
     if (bytes > budget) {
       complete = false;
       frames.clear();
@@ -81,9 +88,14 @@ struct Plan {
   bool color_fitted = false;
   std::vector<Offset> offsets;  // per frame, pan only
   FrameCache cache;
-  internal::Workspace workspace;  // per-frame scratch buffers
-  Image raw;                      // the current frame's raw mask
-  internal::PixelBox near;        // where to look for the animal in the next frame
+  int lanes = 1;  // threads segmenting frames
+};
+
+// One segmenting thread's scratch, reused from frame to frame.
+struct Lane {
+  internal::Workspace workspace;
+  Image raw;                // the current frame's raw mask
+  internal::PixelBox near;  // where this lane's last frame had the animal
 };
 
 void Report(const ProgressFn& progress, double fraction, const char* label) {
@@ -116,14 +128,16 @@ Status Scan(FrameSource& src, bool track, Plan* plan, FrameSampler* sampler,
   for (int i = 0;; ++i) {
     KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
     if (!got) break;
+    // Moved, not copied: the decoder fills a fresh buffer next time.
+    const SharedFrame shared = std::make_shared<const Image>(std::move(frame));
     if (track) {
-      KEYANIM_ASSIGN_OR_RETURN(Translation t, tracker.Next(frame));
+      KEYANIM_ASSIGN_OR_RETURN(Translation t, tracker.Next(*shared));
       // Background content moved by t: the frame origin moved by -t.
       camera = {camera[0] - t.dx, camera[1] - t.dy};
       plan->offsets.push_back(camera);
     }
-    sampler->Add(i, frame);
-    plan->cache.Add(frame);
+    sampler->Add(i, shared);
+    plan->cache.Add(shared);
     Report(progress, share * Fraction(src, i + 1), "silhouettes: scanning");
   }
   return Status::Ok();
@@ -146,7 +160,7 @@ void PrepareSubtractor(const std::vector<const Image*>& samples, const Silhouett
   const size_t n = samples.size(), k = std::min<size_t>(n, 16);
   for (size_t i = 0; i < k; ++i) some.push_back(samples[i * n / k]);
   internal::LearnNoiseFloor(some, options.diff_threshold, options.max_hole_fraction,
-                            &plan->subtractor);
+                            &plan->subtractor, plan->lanes);
 }
 
 // Decides the method and runs the first pass where the method needs one.
@@ -172,11 +186,15 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
     while (plan->cache.frames.size() < 16) {
       KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
       if (!got) break;
-      plan->cache.frames.push_back(std::move(frame));
+      plan->cache.frames.push_back(std::make_shared<const Image>(std::move(frame)));
     }
     std::vector<const Image*> head;
-    for (const Image& f : plan->cache.frames) head.push_back(&f);
+    for (const SharedFrame& f : plan->cache.frames) head.push_back(f.get());
+    auto Q0 = std::chrono::steady_clock::now();
     PrepareSubtractor(head, options, plan);
+    if (getenv("KA_PROF"))
+      fprintf(stderr, "subtractor %.2f ms\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - Q0).count() * 1e3);
     return Status::Ok();
   }
   const bool track = m != SilhouetteMethod::kBackground;
@@ -193,7 +211,7 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   }
   std::vector<Offset> sample_offsets;
   for (int i : sampler.indices()) sample_offsets.push_back(plan->offsets[i]);
-  plan->mosaic = internal::BuildMosaic(sampler.Frames(), sample_offsets);
+  plan->mosaic = internal::BuildMosaic(sampler.Frames(), sample_offsets, plan->lanes);
   // The mosaic is a median of many registered frames, cleaner than one
   // frame: the quiet threshold holds over it (measured on the pan clips, 16
   // instead of 20 raises the worst mean IoU from 0.86 to 0.88).
@@ -203,31 +221,26 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   return Status::Ok();
 }
 
-// The raw mask of `frame` into plan->raw.
-Status Segment(const Image& frame, int index, const SilhouetteOptions& options, Plan* plan) {
-  switch (plan->method) {
+// The raw mask of `frame` into lane->raw. Reads the plan only (lanes share it).
+Status Segment(const Image& frame, int index, const SilhouetteOptions& options, const Plan& plan,
+               Lane* lane) {
+  switch (plan.method) {
     case SilhouetteMethod::kColor:
-      if (!plan->color_fitted) {
-        KEYANIM_ASSIGN_OR_RETURN(
-            plan->color, internal::FitColorModel(frame, options.color_clusters, options.hint_color,
-                                                 options.hint_x, options.hint_y));
-        plan->color_fitted = true;
-      }
-      plan->raw = internal::ColorMask(frame, plan->color);
+      lane->raw = internal::ColorMask(frame, plan.color);
       return Status::Ok();
     case SilhouetteMethod::kPan: {
       // The window at the nearest whole pixel: the subtraction's 3x3 range
       // absorbs the half pixel, and no frame-sized resampling is needed.
-      const Offset& o = plan->offsets[index];
-      internal::SubtractAt(frame, plan->subtractor,
-                           static_cast<int>(std::lround(o[0] + plan->mosaic.origin_x)),
-                           static_cast<int>(std::lround(o[1] + plan->mosaic.origin_y)),
-                           options.suppress_shadows, &plan->raw, &plan->workspace);
+      const Offset& o = plan.offsets[index];
+      internal::SubtractAt(frame, plan.subtractor,
+                           static_cast<int>(std::lround(o[0] + plan.mosaic.origin_x)),
+                           static_cast<int>(std::lround(o[1] + plan.mosaic.origin_y)),
+                           options.suppress_shadows, &lane->raw, &lane->workspace);
       return Status::Ok();
     }
     default:
-      internal::Subtract(frame, plan->subtractor, options.suppress_shadows, &plan->raw,
-                         &plan->workspace);
+      internal::Subtract(frame, plan.subtractor, options.suppress_shadows, &lane->raw,
+                         &lane->workspace);
       return Status::Ok();
   }
 }
@@ -239,47 +252,104 @@ struct BoxMask {
   Image mask;
 };
 
-// Pass 2: segment, clean, measure every frame.
+// Frames segmented together, one lane per thread: enough to keep the lanes
+// busy, few enough that memory does not grow with the clip.
+constexpr int kBatch = 16;
+
+// The next up-to-kBatch frames of pass 2, from the cache or the source.
+// Streamed frames are swapped into `owned` (the decoder's buffers, no copy).
+Result<int> NextBatch(FrameSource& src, const Plan& plan, int first, bool from_cache,
+                      std::vector<Image>* owned, std::vector<const Image*>* batch) {
+  const int cached = from_cache ? static_cast<int>(plan.cache.frames.size()) : 0;
+  int m = 0;
+  for (; m < kBatch; ++m) {
+    if (first + m < cached) {
+      (*batch)[m] = plan.cache.frames[first + m].get();
+      continue;
+    }
+    if (from_cache && plan.cache.whole_clip) break;
+    KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&(*owned)[m]));
+    if (!got) break;
+    (*batch)[m] = &(*owned)[m];
+  }
+  return m;
+}
+
+// Segments and cleans batch[0 .. m) on the plan's lanes. The lanes' `near`
+// hints only speed the cleaning up: its result is exact whatever the hint.
+void SegmentBatch(const std::vector<const Image*>& batch, int m, int first,
+                  const SilhouetteOptions& options, const Plan& plan, std::vector<Lane>* lanes,
+                  std::vector<Result<internal::CleanedMask>>* results) {
+  const int n = static_cast<int>(lanes->size());
+  internal::RunLanes(std::min(n, m), [&](int l) {
+    Lane& lane = (*lanes)[l];
+    for (int k = l; k < m; k += n) {
+      const Status st = Segment(*batch[k], first + k, options, plan, &lane);
+      if (!st.ok()) {
+        (*results)[k] = st;
+        continue;
+      }
+      internal::CleanedMask c =
+          internal::CleanMaskNear(lane.raw, options.max_hole_fraction, lane.near, &lane.workspace);
+      lane.near = internal::NearBox(c.moments, batch[k]->width, batch[k]->height);
+      (*results)[k] = std::move(c);
+    }
+  });
+}
+
+// Records frame i's cleaned mask, in frame order (on_mask sees the frames in order).
+Status Record(FrameSource& src, int i, const SilhouetteOptions& options, const Plan& plan,
+              internal::CleanedMask clean, Silhouettes* out, std::vector<BoxMask>* boxes) {
+  const int64_t min_area = std::max<int64_t>(
+      1, static_cast<int64_t>(std::ceil(options.min_area_fraction * src.width() * src.height())));
+  const MaskMoments& m = clean.moments;
+  if (m.area < min_area)
+    return FailedPrecondition(src.FrameName(i) + ": no animal found (mask of " +
+                              std::to_string(m.area) + " px, need " + std::to_string(min_area) +
+                              ")");
+  if (options.on_mask)
+    KEYANIM_RETURN_IF_ERROR(
+        options.on_mask(i, internal::FullMask(clean, src.width(), src.height())));
+  SilhouetteFrame rec{m.centroid_x, m.centroid_y, m.box_x, m.box_y, m.box_width,
+                      m.box_height, m.area,       0,       0};
+  if (plan.method == SilhouetteMethod::kPan)
+    rec.camera_x = plan.offsets[i][0], rec.camera_y = plan.offsets[i][1];
+  out->frames.push_back(rec);
+  boxes->push_back(BoxMask{m.box_x, m.box_y, std::move(clean.box)});
+  return Status::Ok();
+}
+
+// Pass 2: segment, clean, measure every frame, a batch at a time.
 Status SegmentAll(FrameSource& src, const SilhouetteOptions& options, Plan* plan, Silhouettes* out,
                   std::vector<BoxMask>* boxes, const ProgressFn& progress) {
   const bool from_cache = plan->cache.complete && !plan->cache.frames.empty();
-  const int cached = from_cache ? static_cast<int>(plan->cache.frames.size()) : 0;
   if (!from_cache && src.position() != 0) KEYANIM_RETURN_IF_ERROR(src.Rewind());
   const double start = plan->method == SilhouetteMethod::kColor ? 0.0 : 0.4;
-  const int64_t min_area =
-      static_cast<int64_t>(std::ceil(options.min_area_fraction * src.width() * src.height()));
-  Image frame;
-  for (int i = 0;; ++i) {
-    const Image* f = &frame;
-    if (i < cached) {
-      f = &plan->cache.frames[i];
-    } else if (from_cache && plan->cache.whole_clip) {
-      break;
-    } else {
-      KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
-      if (!got) break;
+  std::vector<Lane> lanes(plan->lanes);
+  std::vector<Image> owned(kBatch);
+  std::vector<const Image*> batch(kBatch);
+  std::vector<Result<internal::CleanedMask>> results(kBatch, internal::CleanedMask());
+  for (int first = 0;;) {
+    KEYANIM_ASSIGN_OR_RETURN(int m, NextBatch(src, *plan, first, from_cache, &owned, &batch));
+    if (m == 0) break;
+    if (plan->method == SilhouetteMethod::kPan &&
+        first + m > static_cast<int>(plan->offsets.size()))
+      return DataLoss(src.FrameName(static_cast<int>(plan->offsets.size())) +
+                      ": more frames on the second read than the first");
+    if (plan->method == SilhouetteMethod::kColor && !plan->color_fitted) {
+      KEYANIM_ASSIGN_OR_RETURN(
+          plan->color, internal::FitColorModel(*batch[0], options.color_clusters,
+                                               options.hint_color, options.hint_x, options.hint_y));
+      plan->color_fitted = true;
     }
-    if (plan->method == SilhouetteMethod::kPan && i >= static_cast<int>(plan->offsets.size()))
-      return DataLoss(src.FrameName(i) + ": more frames on the second read than the first");
-    KEYANIM_RETURN_IF_ERROR(Segment(*f, i, options, plan));
-    internal::CleanedMask clean =
-        internal::CleanMaskNear(plan->raw, options.max_hole_fraction, plan->near, &plan->workspace);
-    const MaskMoments& m = clean.moments;
-    plan->near = internal::NearBox(m, src.width(), src.height());
-    if (m.area < std::max<int64_t>(1, min_area))
-      return FailedPrecondition(src.FrameName(i) + ": no animal found (mask of " +
-                                std::to_string(m.area) + " px, need " +
-                                std::to_string(std::max<int64_t>(1, min_area)) + ")");
-    if (options.on_mask)
+    SegmentBatch(batch, m, first, options, *plan, &lanes, &results);
+    for (int k = 0; k < m; ++k) {
+      KEYANIM_RETURN_IF_ERROR(results[k].status());
       KEYANIM_RETURN_IF_ERROR(
-          options.on_mask(i, internal::FullMask(clean, src.width(), src.height())));
-    SilhouetteFrame rec{m.centroid_x, m.centroid_y, m.box_x, m.box_y, m.box_width,
-                        m.box_height, m.area,       0,       0};
-    if (plan->method == SilhouetteMethod::kPan)
-      rec.camera_x = plan->offsets[i][0], rec.camera_y = plan->offsets[i][1];
-    out->frames.push_back(rec);
-    boxes->push_back(BoxMask{m.box_x, m.box_y, std::move(clean.box)});
-    Report(progress, start + (1 - start) * 0.95 * Fraction(src, i + 1), "silhouettes");
+          Record(src, first + k, options, *plan, std::move(*results[k]), out, boxes));
+    }
+    first += m;
+    Report(progress, start + (1 - start) * 0.95 * Fraction(src, first), "silhouettes");
   }
   if (out->frames.empty()) return FailedPrecondition(src.path() + ": no frames");
   return Status::Ok();
@@ -341,6 +411,7 @@ Status SilhouetteOptions::Validate() const {
   // The sampler holds up to 2n - 1 frames; the mosaic counts them in bytes.
   if (background_samples < 3 || background_samples > 127)
     return bad("background samples must be in 3..127");
+  if (num_threads < 0 || num_threads > 64) return bad("threads must be in 0..64");
   for (int c : hint_color)
     if (c > 255) return bad("hint colour components must be in 0..255");
   if (method == SilhouetteMethod::kPan && !background_path.empty())
@@ -367,27 +438,43 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
                                        const ProgressFn& progress) {
   KEYANIM_RETURN_IF_ERROR(options.Validate());
   KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> opened, FrameSource::Open(input));
-  // Every pass decodes ahead on a second thread while this one segments
-  // (4 frames at most in flight: memory does not grow with the clip).
-  internal::PrefetchSource prefetch(*opened, 4);
+  // Every pass decodes ahead on a thread of its own while the lanes segment:
+  // two batches in flight keep it decoding while a batch is segmented, and
+  // memory does not grow with the clip.
+  internal::PrefetchSource prefetch(*opened, 2 * kBatch);
   FrameSource* src = &prefetch;
   Plan plan;
+  plan.lanes = internal::LaneCount(options.num_threads);
+  auto T0 = std::chrono::steady_clock::now();
+  auto LAP = [&](const char* what) {
+    auto t = std::chrono::steady_clock::now();
+    if (getenv("KA_PROF"))
+      fprintf(stderr, "%s %.2f ms\n", what, std::chrono::duration<double>(t - T0).count() * 1e3);
+    T0 = t;
+  };
   KEYANIM_RETURN_IF_ERROR(Prepare(*src, input, options, &plan, progress));
+  LAP("prepare");
   Silhouettes s;
   s.source = input, s.method = plan.method, s.background = plan.background_path;
   s.width = options.width, s.height = options.height, s.blur_sigma = options.blur_sigma;
   s.frame_width = src->width(), s.frame_height = src->height();
   std::vector<BoxMask> boxes;
   KEYANIM_RETURN_IF_ERROR(SegmentAll(*src, options, &plan, &s, &boxes, progress));
+  LAP("segment");
+  const int lanes = plan.lanes;
   plan = Plan();  // the cache and the mosaic are no longer needed
   ChooseCrop(options, &s);
-  for (size_t i = 0; i < boxes.size(); ++i) {
-    const SilhouetteFrame& f = s.frames[i];
-    s.images.push_back(CropSilhouette(boxes[i].mask, f.centroid_x - boxes[i].x,
-                                      f.centroid_y - boxes[i].y, s.crop_width, s.crop_height,
-                                      s.width, s.height, s.blur_sigma));
-    boxes[i].mask = Image();
-  }
+  s.images.resize(boxes.size());
+  internal::RunLanes(lanes, [&](int l) {
+    for (size_t i = l; i < boxes.size(); i += lanes) {
+      const SilhouetteFrame& f = s.frames[i];
+      s.images[i] =
+          CropSilhouette(boxes[i].mask, f.centroid_x - boxes[i].x, f.centroid_y - boxes[i].y,
+                         s.crop_width, s.crop_height, s.width, s.height, s.blur_sigma);
+      boxes[i].mask = Image();
+    }
+  });
+  LAP("crop");
   Report(progress, 1.0, "silhouettes");
   KEYANIM_RETURN_IF_ERROR(s.Validate());
   return s;

@@ -81,7 +81,11 @@ struct SilhouetteOptions {
   // Two-pass methods (median, pan) keep decoded frames up to this many bytes
   // instead of decoding twice; longer clips are re-opened and decoded again.
   int64_t frame_cache_bytes = int64_t{256} << 20;
-  // Optional: receives every frame's full-frame mask.
+  // Threads segmenting frames (and building the mosaic), besides the one
+  // decoding ahead. 0: one per core. The result does not depend on it.
+  int num_threads = 0;
+  // Optional: receives every frame's full-frame mask, in frame order, on the
+  // calling thread.
   MaskSink on_mask;
 
   // InvalidArgument naming the bad field.

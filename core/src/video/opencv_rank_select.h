@@ -1,0 +1,49 @@
+// Private to core/src/video/opencv_*.cc: a per-byte order statistic over a
+// few rows of bytes, vectorised with OpenCV's universal intrinsics.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <opencv2/core/hal/intrin.hpp>
+#include <vector>
+
+namespace keyanim::internal {
+
+// For every byte j of [0, len): out[j] = the rank[j]-th smallest (0-based) of
+// values[k][j] over the k whose span [begin[k], end[k]) holds j, for
+// k = 0 .. n - 1. Every j must be covered more than rank[j] times (callers
+// check their counts, which are under 256).
+//
+// Why not nth_element per byte: on a pan mosaic that was ~1 ms a frame.
+// The answer is the largest t with #(values < t) <= rank, found bit by bit
+// from the top; each bit's test is one compare-and-count over the rows,
+// which vectorises across the bytes. The value is exactly nth_element's.
+inline void SelectRank(const std::vector<const uint8_t*>& values, const std::vector<int>& begin,
+                       const std::vector<int>& end, const uint8_t* rank, int len, uint8_t* out,
+                       std::vector<uint8_t>* scratch) {
+  scratch->assign(static_cast<size_t>(len), 0);
+  uint8_t* less = scratch->data();
+  std::fill(out, out + len, 0);
+  for (int bit = 128; bit; bit >>= 1) {
+    std::fill(less, less + len, 0);
+    for (size_t k = 0; k < values.size(); ++k) {
+      const uint8_t* v = values[k];
+      int j = begin[k];
+      const int je = end[k];
+#if CV_SIMD
+      // A lane's comparison is 0xff when true: subtracting it (wrapping;
+      // operator- saturates on 8-bit lanes) adds 1.
+      const cv::v_uint8 b = cv::vx_setall_u8(static_cast<uint8_t>(bit));
+      for (; j + cv::v_uint8::nlanes <= je; j += cv::v_uint8::nlanes) {
+        const cv::v_uint8 lt = cv::vx_load(v + j) < (cv::vx_load(out + j) | b);
+        cv::v_store(less + j, cv::v_sub_wrap(cv::vx_load(less + j), lt));
+      }
+#endif
+      for (; j < je; ++j) less[j] += v[j] < (out[j] | bit);
+    }
+    for (int j = 0; j < len; ++j)
+      if (less[j] <= rank[j]) out[j] |= bit;
+  }
+}
+
+}  // namespace keyanim::internal
