@@ -15,6 +15,7 @@
 
 #include "argv_bridge.h"
 #include "batch_host.h"
+#include "keyanim/base/process.h"
 #include "keyanim/plugin/api/loader.h"
 #include "keyanim/plugin/api/registry.h"
 
@@ -99,6 +100,7 @@ void AddHostCommands(CLI::App& app, Session& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  keyanim::RetainFreedMemory();  // video passes churn frame-sized buffers (see process.h)
   Session s;
   const std::string plugin_path = PluginPathFromArgv(argc, argv);
   auto loaded = plugin::PluginLibrary::Load(plugin_path, s.registry);

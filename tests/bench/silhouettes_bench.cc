@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "keyanim/base/process.h"
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/silhouettes.h"
 
@@ -93,6 +94,9 @@ std::string ShortName(const std::string& clip, bool bundled) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // What the keyanim host does at start-up, so both sides are measured as a
+  // user runs them (keyanim/base/process.h: fresh pages are costly here).
+  keyanim::RetainFreedMemory();
   benchmark::Initialize(&argc, argv);
   std::vector<std::string> clips(argv + 1, argv + argc);
   const bool defaults = clips.empty();

@@ -101,9 +101,10 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
 // Per-pixel median (per channel) of same-sized BGR frames.
 Image MedianImage(const std::vector<const Image*>& frames);
 
-// A background mosaic: frames registered by their camera offsets (frame
-// pixel p is at mosaic p + offset + origin), per-pixel median of the frames
-// covering each mosaic pixel.
+// A background mosaic: frames registered by their camera offsets rounded to
+// whole pixels (frame pixel p is at mosaic p + round(offset + origin)), the
+// per-pixel median (element count / 2 of the sorted values) of the frames
+// covering each mosaic pixel; 0 where none does.
 struct Mosaic {
   Image image;                        // BGR
   double origin_x = 0, origin_y = 0;  // mosaic coordinates of camera offset (0, 0)

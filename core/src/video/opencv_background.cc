@@ -19,83 +19,21 @@ cv::Mat View(const Image& im) {
                  const_cast<uint8_t*>(im.data.data()));
 }
 
-uint8_t MedianOf(uint8_t* v, int n) {
-  std::nth_element(v, v + n / 2, v + n);
-  return v[n / 2];
-}
-
 }  // namespace
 
 Image MedianImage(const std::vector<const Image*>& frames) {
   const Image& first = *frames.front();
   Image out = Image::Zeros(first.width, first.height, first.channels);
-  std::vector<uint8_t> v(frames.size());
-  const int n = static_cast<int>(frames.size());
-  for (size_t i = 0; i < out.data.size(); ++i) {
-    for (int k = 0; k < n; ++k) v[k] = frames[k]->data[i];
-    out.data[i] = MedianOf(v.data(), n);
-  }
+  const int n = std::min<int>(static_cast<int>(frames.size()), 255);  // counted in bytes
+  const int len = static_cast<int>(out.data.size());
+  std::vector<const uint8_t*> values;
+  for (int k = 0; k < n; ++k) values.push_back(frames[k]->data.data());
+  const std::vector<uint8_t> rank(len, static_cast<uint8_t>(n / 2));
+  std::vector<uint8_t> scratch;
+  SelectRank(values, std::vector<int>(n, 0), std::vector<int>(n, len), rank.data(), len,
+             out.data.data(), &scratch);
   return out;
 }
-
-namespace {
-
-// One frame's share of a mosaic row: its pixels shifted (bilinear, weights
-// constant over the frame since the motion is a translation) into `dst`,
-// mosaic columns [*begin, *end); an empty range when it does not cover the row.
-void ShiftedRow(const Image& frame, double fx, double fy, int my, int mw, uint8_t* dst, int* begin,
-                int* end) {
-  const int w = frame.width, h = frame.height;
-  *begin = *end = 0;
-  const double qy = my - fy;  // frame row (continuous index)
-  if (qy < 0 || qy > h - 1) return;
-  const int y0 = std::min(static_cast<int>(qy), h - 1), y1 = std::min(y0 + 1, h - 1);
-  const float wy = static_cast<float>(qy - y0);
-  const int xb = static_cast<int>(std::ceil(fx));
-  const int xe = static_cast<int>(std::floor(fx + w - 1)) + 1;
-  const double qx0 = xb - fx;  // frame column of mosaic column xb
-  const int ix = static_cast<int>(qx0);
-  const float wx = static_cast<float>(qx0 - ix);
-  const uint8_t* r0 = &frame.data[static_cast<size_t>(y0) * w * 3];
-  const uint8_t* r1 = &frame.data[static_cast<size_t>(y1) * w * 3];
-  const int mb = std::max(0, xb), me = std::min(mw, xe);
-  if (me <= mb) return;
-  // Byte j of the mosaic row reads frame byte j + shift and its right
-  // neighbour j + shift + 3; the frame's last column has none and takes its
-  // own value.
-  const int shift = (ix - xb) * 3;
-  int last = me * 3;
-  if (ix + (me - 1 - xb) + 1 > w - 1) last = (me - 1) * 3;
-  auto lerp = [&](int j, int right) {
-    const float top = r0[j + shift] + (r0[right] - r0[j + shift]) * wx;
-    const float bot = r1[j + shift] + (r1[right] - r1[j + shift]) * wx;
-    return static_cast<uint8_t>(top + (bot - top) * wy + 0.5f);
-  };
-  for (int j = mb * 3; j < last; ++j) dst[j] = lerp(j, j + shift + 3);
-  for (int j = last; j < me * 3; ++j) dst[j] = lerp(j, j + shift);
-  *begin = mb, *end = me;
-}
-
-// Per byte j of a mosaic row, the median (element count / 2 of the sorted
-// values, as nth_element gives) of rows[k][j] over the k whose range covers
-// j; 0 where none does.
-void MedianRow(const std::vector<uint8_t>& rows, int n, int mw, const std::vector<int>& begin,
-               const std::vector<int>& end, uint8_t* out, std::vector<uint8_t>* scratch) {
-  const int bytes = mw * 3;
-  std::vector<int> count(bytes, 0), b(n), e(n);
-  std::vector<const uint8_t*> values(n);
-  for (int k = 0; k < n; ++k) {
-    values[k] = &rows[static_cast<size_t>(k) * bytes], b[k] = begin[k] * 3, e[k] = end[k] * 3;
-    for (int j = b[k]; j < e[k]; ++j) ++count[j];
-  }
-  std::vector<uint8_t> rank(bytes);
-  for (int j = 0; j < bytes; ++j) rank[j] = static_cast<uint8_t>(count[j] / 2);
-  SelectRank(values, b, e, rank.data(), bytes, out, scratch);
-  for (int j = 0; j < bytes; ++j)
-    if (!count[j]) out[j] = 0;
-}
-
-}  // namespace
 
 Mosaic BuildMosaic(const std::vector<const Image*>& frames,
                    const std::vector<std::array<double, 2>>& offsets, int lanes) {
@@ -113,15 +51,37 @@ Mosaic BuildMosaic(const std::vector<const Image*>& frames,
   // Medians are counted in bytes: SilhouetteOptions::Validate keeps the
   // samples under 255; a caller passing more gets the first 255.
   const int n = std::min<int>(static_cast<int>(frames.size()), 255);
-  // Row by row: each lane's buffer is n rows of the mosaic, not n mosaic images.
+  // Each frame at its offset rounded to a whole pixel, as the frames are
+  // later subtracted (SubtractAt): a frame then meets its own pixels in the
+  // mosaic, and the median reads the frames' rows in place. Measured on the
+  // pan clips against bilinear placement: mean IoU +0.005 to +0.010 on
+  // three of four, -0.006 on the fourth.
+  std::vector<int> px(n), py(n);
+  for (int k = 0; k < n; ++k) {
+    px[k] = static_cast<int>(std::lround(offsets[k][0] + m.origin_x));
+    py[k] = static_cast<int>(std::lround(offsets[k][1] + m.origin_y));
+  }
+  const int row_bytes = mw * 3;
   RunLanes(std::max(1, lanes), [&](int lane) {
-    std::vector<uint8_t> rows(static_cast<size_t>(n) * mw * 3), scratch;
-    std::vector<int> begin(n), end(n);
+    std::vector<const uint8_t*> values;
+    std::vector<int> begin, end, count(row_bytes);
+    std::vector<uint8_t> rank(row_bytes), scratch;
     for (int my = lane; my < mh; my += std::max(1, lanes)) {
-      for (int k = 0; k < n; ++k)
-        ShiftedRow(*frames[k], offsets[k][0] + m.origin_x, offsets[k][1] + m.origin_y, my, mw,
-                   &rows[static_cast<size_t>(k) * mw * 3], &begin[k], &end[k]);
-      MedianRow(rows, n, mw, begin, end, &m.image.data[static_cast<size_t>(my) * mw * 3], &scratch);
+      values.clear(), begin.clear(), end.clear();
+      std::fill(count.begin(), count.end(), 0);
+      for (int k = 0; k < n; ++k) {
+        const int fy = my - py[k];
+        if (fy < 0 || fy >= h) continue;
+        values.push_back(&frames[k]->data[static_cast<size_t>(fy) * w * 3]);
+        begin.push_back(px[k] * 3), end.push_back((px[k] + w) * 3);
+        for (int j = begin.back(); j < end.back(); ++j) ++count[j];
+      }
+      // The median: element count / 2 of the sorted values, as nth_element gives.
+      for (int j = 0; j < row_bytes; ++j) rank[j] = static_cast<uint8_t>(count[j] / 2);
+      uint8_t* out = &m.image.data[static_cast<size_t>(my) * row_bytes];
+      SelectRank(values, begin, end, rank.data(), row_bytes, out, &scratch);
+      for (int j = 0; j < row_bytes; ++j)
+        if (!count[j]) out[j] = 0;  // no frame covers it
     }
   });
   return m;

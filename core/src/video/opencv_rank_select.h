@@ -10,9 +10,10 @@
 namespace keyanim::internal {
 
 // For every byte j of [0, len): out[j] = the rank[j]-th smallest (0-based) of
-// values[k][j] over the k whose span [begin[k], end[k]) holds j, for
-// k = 0 .. n - 1. Every j must be covered more than rank[j] times (callers
-// check their counts, which are under 256).
+// the values of row k at j over the rows k whose span [begin[k], end[k])
+// holds j; values[k] points at row k's value for j = begin[k]. Every j must
+// be covered more than rank[j] times (callers check their counts, which are
+// under 256); a j covered by no row gets 255.
 //
 // Why not nth_element per byte: on a pan mosaic that was ~1 ms a frame.
 // The answer is the largest t with #(values < t) <= rank, found bit by bit
@@ -27,19 +28,21 @@ inline void SelectRank(const std::vector<const uint8_t*>& values, const std::vec
   for (int bit = 128; bit; bit >>= 1) {
     std::fill(less, less + len, 0);
     for (size_t k = 0; k < values.size(); ++k) {
-      const uint8_t* v = values[k];
-      int j = begin[k];
-      const int je = end[k];
+      const uint8_t* v = values[k];  // v[i] is the value at j = begin[k] + i
+      const int b0 = begin[k], n = end[k] - begin[k];
+      uint8_t* lk = less + b0;
+      const uint8_t* ok = out + b0;
+      int i = 0;
 #if CV_SIMD
       // A lane's comparison is 0xff when true: subtracting it (wrapping;
       // operator- saturates on 8-bit lanes) adds 1.
       const cv::v_uint8 b = cv::vx_setall_u8(static_cast<uint8_t>(bit));
-      for (; j + cv::v_uint8::nlanes <= je; j += cv::v_uint8::nlanes) {
-        const cv::v_uint8 lt = cv::vx_load(v + j) < (cv::vx_load(out + j) | b);
-        cv::v_store(less + j, cv::v_sub_wrap(cv::vx_load(less + j), lt));
+      for (; i + cv::v_uint8::nlanes <= n; i += cv::v_uint8::nlanes) {
+        const cv::v_uint8 lt = cv::vx_load(v + i) < (cv::vx_load(ok + i) | b);
+        cv::v_store(lk + i, cv::v_sub_wrap(cv::vx_load(lk + i), lt));
       }
 #endif
-      for (; j < je; ++j) less[j] += v[j] < (out[j] | bit);
+      for (; i < n; ++i) lk[i] += v[i] < (ok[i] | bit);
     }
     for (int j = 0; j < len; ++j)
       if (less[j] <= rank[j]) out[j] |= bit;

@@ -103,16 +103,30 @@ using internal::CleanedMask;
 // The holes of the kept component and the measurements, inside `h`: its box
 // grown by one pixel (clipped to the frame), so that every background pixel
 // on h's edge joins the frame border outside the box and is no hole.
-void FillHolesAndMeasure(const cv::Mat& keep_in, const cv::Rect& h, double max_hole_fraction,
-                         internal::Workspace::Buffers& b, CleanedMask* out) {
+// `ring`: h was not clipped, so its edge is a closed ring of background.
+void FillHolesAndMeasure(const cv::Mat& keep_in, const cv::Rect& h, bool ring,
+                         double max_hole_fraction, internal::Workspace::Buffers& b,
+                         CleanedMask* out) {
   cv::Mat keep = keep_in;
   const int area = cv::countNonZero(keep);
   // Holes: background components (4-connected, the dual of 8-connected
   // foreground) that do not touch h's edge.
-  cv::bitwise_not(keep, b.holes_in);
-  const int nh = Label(b.holes_in, 4, b);
+  bool any = true;
+  if (ring) {
+    // The ring joins every edge-touching background component into one,
+    // which one flood fill from a corner removes: what is left are the
+    // holes, and most frames have none (no labelling at all then).
+    keep.copyTo(b.holes_in);
+    cv::floodFill(b.holes_in, cv::Point(0, 0), cv::Scalar(128), nullptr, cv::Scalar(), cv::Scalar(),
+                  4);
+    cv::compare(b.holes_in, 0, b.holes_in, cv::CMP_EQ);
+    any = cv::countNonZero(b.holes_in) > 0;
+  } else {
+    cv::bitwise_not(keep, b.holes_in);
+  }
+  const int nh = any ? Label(b.holes_in, 4, b) : 0;
   const double max_hole = max_hole_fraction * area;
-  std::vector<uint8_t> fill(nh, 0);
+  std::vector<uint8_t> fill(std::max(nh, 1), 0);
   for (int i = 1; i < nh; ++i) {
     const internal::ComponentStats& c = b.stats[i];
     const bool edge = c.x0 == 0 || c.y0 == 0 || c.x1 + 1 == h.width || c.y1 + 1 == h.height;
@@ -122,10 +136,10 @@ void FillHolesAndMeasure(const cv::Mat& keep_in, const cv::Rect& h, double max_h
   int x0 = h.width, y0 = h.height, x1 = -1, y1 = -1;
   double sx = 0, sy = 0;
   for (int y = 0; y < keep.rows; ++y) {
-    const int* l = b.labels.ptr<int>(y);
+    const int* l = any ? b.labels.ptr<int>(y) : nullptr;
     uint8_t* k = keep.ptr<uint8_t>(y);
     for (int x = 0; x < keep.cols; ++x) {
-      if (fill[l[x]]) k[x] = 255;
+      if (l && fill[l[x]]) k[x] = 255;
       if (!k[x]) continue;
       ++m.area, sx += x, sy += y;
       x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
@@ -192,7 +206,7 @@ bool CleanInRegion(const cv::Mat& bin, const cv::Mat& joined, int64_t total, con
       bb & cv::Rect(0, 0, bin.cols, bin.rows);  // inside r: best is off r's inner edges
   cv::compare(b.labels(h - r.tl()), best, b.keep, cv::CMP_EQ);
   cv::bitwise_and(b.keep, bin(h), b.keep);
-  FillHolesAndMeasure(b.keep, h, max_hole_fraction, b, out);
+  FillHolesAndMeasure(b.keep, h, h == bb, max_hole_fraction, b, out);
   return true;
 }
 

@@ -33,7 +33,8 @@ TEST(BuildMosaic, MedianOfUnshiftedFramesIsTheSortedMedian) {
     for (int k = 0; k < n; ++k) frames.push_back(Random(37, 11, &rng));
     std::vector<const Image*> ptrs;
     for (const Image& f : frames) ptrs.push_back(&f);
-    const Mosaic m = BuildMosaic(ptrs, std::vector<std::array<double, 2>>(n, {0.0, 0.0}));
+    const Mosaic m = BuildMosaic(ptrs, std::vector<std::array<double, 2>>(n, {0.0, 0.0}), 2);
+    const Image median = MedianImage(ptrs);
     ASSERT_EQ(m.image.width, 38);  // the frame plus one column and row of margin
     ASSERT_EQ(m.image.height, 12);
     int wrong = 0;
@@ -43,15 +44,17 @@ TEST(BuildMosaic, MedianOfUnshiftedFramesIsTheSortedMedian) {
           std::vector<uint8_t> v;
           for (const Image& f : frames) v.push_back(f.at(x, y, c));
           wrong += m.image.at(x, y, c) != SortedMedian(v);
+          wrong += median.at(x, y, c) != SortedMedian(v);
         }
     EXPECT_EQ(wrong, 0) << n << " frames";
     EXPECT_EQ(m.image.at(37, 11, 0), 0) << "a pixel no frame covers is 0";
   }
 }
 
-TEST(BuildMosaic, WholePixelOffsetsTakeTheMedianOfTheCoveringFrames) {
-  // Three 4x1 rows at camera offsets 0, 2 and 4: mosaic column x sees frame k
-  // at its column x - offset_k, so columns 0-1 see one frame, 2-3 two, 4-5 two, 6-7 one.
+TEST(BuildMosaic, FramesAtTheirRoundedOffsetsTakeTheMedianOfTheCoveringFrames) {
+  // Three 4x1 rows at camera offsets 0, 2.4 and 3.6, placed at the whole
+  // pixels 0, 2 and 4: mosaic column x sees frame k at its column x - 2k, so
+  // columns 0-1 see one frame, 2-3 two, 4-5 two, 6-7 one.
   auto row = [](std::vector<int> v) {
     Image im = Image::Zeros(4, 1, 3);
     for (int x = 0; x < 4; ++x)
@@ -59,7 +62,7 @@ TEST(BuildMosaic, WholePixelOffsetsTakeTheMedianOfTheCoveringFrames) {
     return im;
   };
   const Image a = row({10, 20, 30, 40}), b = row({50, 60, 70, 80}), c = row({90, 5, 15, 25});
-  const Mosaic m = BuildMosaic({&a, &b, &c}, {{0, 0}, {2, 0}, {4, 0}});
+  const Mosaic m = BuildMosaic({&a, &b, &c}, {{0, 0}, {2.4, 0}, {3.6, 0}});
   ASSERT_EQ(m.image.width, 9);
   const int expected[8] = {10, 20,
                            50,  // {30, 50}: the upper of two
