@@ -51,6 +51,9 @@ MaskMoments ComputeMaskMoments(const Image& mask) {
 
 namespace internal {
 
+SerialOpenCV::SerialOpenCV() : previous_(cv::getNumThreads()) { cv::setNumThreads(1); }
+SerialOpenCV::~SerialOpenCV() { cv::setNumThreads(previous_); }
+
 // A connected component's area and bounding box (inclusive corners).
 struct ComponentStats {
   int area = 0, x0 = 0, y0 = 0, x1 = -1, y1 = -1;

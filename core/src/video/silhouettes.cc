@@ -442,6 +442,7 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   // two batches in flight keep it decoding while a batch is segmented, and
   // memory does not grow with the clip.
   internal::PrefetchSource prefetch(*opened, 2 * kBatch);
+  const internal::SerialOpenCV serial;
   FrameSource* src = &prefetch;
   Plan plan;
   plan.lanes = internal::LaneCount(options.num_threads);
