@@ -45,12 +45,20 @@ void PrefetchSource::Run() {
   }
 }
 
+void PrefetchSource::StartLocked() {
+  if (thread_.joinable() || finished_) return;
+  stop_ = false;
+  thread_ = std::thread([this] { Run(); });
+}
+
+void PrefetchSource::Start() {
+  std::lock_guard<std::mutex> lock(mu_);
+  StartLocked();
+}
+
 Result<bool> PrefetchSource::Next(Image* frame) {
   std::unique_lock<std::mutex> lock(mu_);
-  if (!thread_.joinable() && !finished_) {
-    stop_ = false;
-    thread_ = std::thread([this] { Run(); });
-  }
+  StartLocked();
   filled_.wait(lock, [&] { return !queue_.empty(); });
   Slot& front = queue_.front();
   if (!front.status.ok()) return front.status;  // left queued: returned again

@@ -20,8 +20,9 @@ namespace keyanim::internal {
 // inner source's Status, unchanged) as `inner` would, at the same frame.
 // After an error or the end, Next keeps returning it. `inner` must outlive
 // this object and must not be used directly while it exists. The thread
-// starts at the first Next(); Rewind() and the destructor stop it (waiting
-// for at most the frame being decoded). Not for use by two callers at once.
+// starts at Start() or the first Next(); Rewind() and the destructor stop it
+// (waiting for at most the frame being decoded). Not for use by two callers
+// at once.
 class PrefetchSource : public FrameSource {
  public:
   explicit PrefetchSource(FrameSource& inner, int capacity = 4);
@@ -29,6 +30,9 @@ class PrefetchSource : public FrameSource {
   PrefetchSource(const PrefetchSource&) = delete;
   PrefetchSource& operator=(const PrefetchSource&) = delete;
 
+  // Starts decoding ahead now, so that the first frames are ready while the
+  // caller prepares (reads a background, say). A no-op once started.
+  void Start();
   // `*frame`'s old buffer is recycled for a later decode.
   Result<bool> Next(Image* frame) override;
   Status Rewind() override;
@@ -48,6 +52,7 @@ class PrefetchSource : public FrameSource {
   };
   void Run();
   void Stop();
+  void StartLocked();  // mu_ held
 
   FrameSource& inner_;
   const size_t capacity_;

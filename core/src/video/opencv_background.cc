@@ -64,7 +64,7 @@ Mosaic BuildMosaic(const std::vector<const Image*>& frames,
   const int row_bytes = mw * 3;
   RunLanes(std::max(1, lanes), [&](int lane) {
     std::vector<const uint8_t*> values;
-    std::vector<int> begin, end, count(row_bytes);
+    std::vector<int> begin, end, count(row_bytes + 1);
     std::vector<uint8_t> rank(row_bytes), scratch;
     for (int my = lane; my < mh; my += std::max(1, lanes)) {
       values.clear(), begin.clear(), end.clear();
@@ -74,8 +74,9 @@ Mosaic BuildMosaic(const std::vector<const Image*>& frames,
         if (fy < 0 || fy >= h) continue;
         values.push_back(&frames[k]->data[static_cast<size_t>(fy) * w * 3]);
         begin.push_back(px[k] * 3), end.push_back((px[k] + w) * 3);
-        for (int j = begin.back(); j < end.back(); ++j) ++count[j];
+        ++count[begin.back()], --count[end.back()];  // span edges; summed below
       }
+      for (int j = 1; j < row_bytes; ++j) count[j] += count[j - 1];
       // The median: element count / 2 of the sorted values, as nth_element gives.
       for (int j = 0; j < row_bytes; ++j) rank[j] = static_cast<uint8_t>(count[j] / 2);
       uint8_t* out = &m.image.data[static_cast<size_t>(my) * row_bytes];

@@ -12,10 +12,10 @@
 // the animal's tiles (strong edges, no motion) outvote the faint sky. The
 // previous frame's gradients and per-tile Hessians are computed once per
 // frame, so an iteration is one bilinear pass over the valid pixels.
-// Measured against the pan clips' true camera (clip.json yaw and pitch):
-// per-frame error 0.10-0.16 px rms in x and 0.06-0.08 px in y, against
-// 0.16-0.20 and 0.11-0.15 px for the tiled phase correlation, at ~0.2 ms a
-// frame instead of ~5 ms.
+// Measured against the pan clips' true camera (clip.json yaw and pitch),
+// stopping at half resolution: per-frame error 0.11-0.21 px rms across and
+// 0.07-0.09 px down, against 0.17-0.20 and 0.11-0.15 px for the tiled phase
+// correlation, at ~0.13 ms a frame instead of ~5 ms.
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -35,7 +35,7 @@ namespace {
 constexpr int kLevels = 4, kMinLevelSide = 16;
 constexpr int kTilesX = 8, kTilesY = 4;
 constexpr int kTiles = kTilesX * kTilesY;
-constexpr int kCoarseIterations = 3, kFineIterations = 1;
+constexpr int kCoarseIterations = 3, kFineIterations = 2;
 constexpr double kBlurSigma = 1.0;   // LK's linearisation wants a smooth image
 constexpr double kConverged = 0.01;  // level pixels
 
@@ -126,6 +126,11 @@ struct TranslationTracker::State {
   cv::Mat grey, grey_f;
   std::array<Level, kLevels> prev, cur;
   int levels = 1;
+  // The level the estimate stops at: half resolution when there is one.
+  // Full resolution cost 60 % of the tracker and bought nothing the
+  // whole-pixel mosaic can use (mean IoU on the pan clips -0.002 to +0.017
+  // without it; 0.13 instead of 0.32 ms a frame).
+  int finest = 0;
   std::vector<float> scratch;
   Translation last;  // the prediction for the next frame: the motion is smooth
   bool has_previous = false;
@@ -142,8 +147,9 @@ struct TranslationTracker::State {
     cv::GaussianBlur(grey_f, (*p)[0].image, cv::Size(0, 0), kBlurSigma);
     levels = 1;
     while (levels < kLevels && std::min(im.width, im.height) >> levels >= kMinLevelSide) ++levels;
+    finest = levels > 1 ? 1 : 0;
     for (int l = 1; l < levels; ++l) cv::pyrDown((*p)[l - 1].image, (*p)[l].image);
-    for (int l = 0; l < levels; ++l) Gradients(&(*p)[l]);
+    for (int l = finest; l < levels; ++l) Gradients(&(*p)[l]);
   }
 
   // Background motion from prev to cur, starting from `d` (frame pixels).
@@ -151,10 +157,10 @@ struct TranslationTracker::State {
     std::array<double, kTiles> bx, by;
     std::vector<double> sx, sy;
     int agree = 0, voters = 0;
-    for (int l = levels - 1; l >= 0; --l) {
+    for (int l = levels - 1; l >= finest; --l) {
       const double s = std::ldexp(1.0, -l);  // level pixels per frame pixel
       const Level& p = prev[l];
-      for (int it = 0; it < (l == 0 ? kFineIterations : kCoarseIterations); ++it) {
+      for (int it = 0; it < (l == finest ? kFineIterations : kCoarseIterations); ++it) {
         ErrorGradients(p, cur[l].image, dx * s, dy * s, &bx, &by, &scratch);
         sx.clear(), sy.clear();
         std::array<double, kTiles> ux{}, uy{};
@@ -172,7 +178,7 @@ struct TranslationTracker::State {
         const double mx = Median(&sx), my = Median(&sy);
         // Inverse compositional: the step warps the template, so it is undone on d.
         dx -= mx / s, dy -= my / s;
-        if (l == 0) {
+        if (l == finest) {
           agree = 0, voters = static_cast<int>(sx.size());
           for (int t = 0; t < kTiles; ++t)
             agree += (p.hxx[t] + p.hyy[t] > 1e-6) && std::hypot(ux[t] - mx, uy[t] - my) < 0.5;

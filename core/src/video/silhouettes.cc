@@ -443,6 +443,7 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   // memory does not grow with the clip.
   internal::PrefetchSource prefetch(*opened, 2 * kBatch);
   const internal::SerialOpenCV serial;
+  prefetch.Start();  // the first frames decode while Prepare reads the background
   FrameSource* src = &prefetch;
   Plan plan;
   plan.lanes = internal::LaneCount(options.num_threads);

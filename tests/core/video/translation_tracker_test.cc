@@ -1,9 +1,9 @@
 // The camera tracker against the pan clips' true camera: clip.json gives each
 // frame's yaw and pitch, and with a long lens (focal_px ~4700) the background
 // moves by focal_px * d(yaw) across and -focal_px * d(pitch) down the frame.
-// Measured this way (2026-12-15): per-frame error 0.11-0.19 px rms and under
-// 0.5 px at worst across, 0.07-0.08 px rms down; the tiled phase correlation
-// it replaced gave 0.17-0.20 and 0.11-0.15 px rms. (Both read the pan about
+// Measured this way (2026-12-15): per-frame error 0.11-0.21 px rms and at
+// most 0.65 px across, 0.07-0.09 px rms down; the tiled phase correlation it
+// replaced gave 0.17-0.20 and 0.11-0.15 px rms. (Both read the pan about
 // 1 % short across against this model; the tolerance absorbs that.)
 #include <gtest/gtest.h>
 
