@@ -82,8 +82,8 @@ struct CleanedMask {
 // the whole frame is labelled. near.width 0: the whole frame.
 CleanedMask CleanMaskNear(const Image& mask, double max_hole_fraction, const PixelBox& near,
                           Workspace* ws);
-// The search region for the next frame: `m`'s box grown by half its size
-// plus 8 pixels on each side, clipped to the frame (width 0 if m is empty).
+// The search region for the next frame: `m`'s box grown by a quarter of its size
+// plus 6 pixels on each side, clipped to the frame (width 0 if m is empty).
 PixelBox NearBox(const MaskMoments& m, int frame_width, int frame_height);
 // The frame-sized mask holding `c.box` at its place.
 Image FullMask(const CleanedMask& c, int frame_width, int frame_height);

@@ -245,7 +245,10 @@ CleanedMask CleanMaskNear(const Image& mask, double max_hole_fraction, const Pix
 
 PixelBox NearBox(const MaskMoments& m, int frame_width, int frame_height) {
   if (m.area == 0) return {};
-  const int gx = m.box_width / 2 + 8, gy = m.box_height / 2 + 8;
+  // A quarter of the size plus 6 px: the clips' animals move less than that
+  // between the frames a lane sees (two apart with two lanes); a larger
+  // region only costs labelling time, a smaller one falls back to the frame.
+  const int gx = m.box_width / 4 + 6, gy = m.box_height / 4 + 6;
   const int x0 = std::max(0, m.box_x - gx), y0 = std::max(0, m.box_y - gy);
   const int x1 = std::min(frame_width, m.box_x + m.box_width + gx);
   const int y1 = std::min(frame_height, m.box_y + m.box_height + gy);
