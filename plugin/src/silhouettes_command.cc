@@ -52,7 +52,10 @@ Result<SilhouetteOptions> ToOptions(const SilhouettesCommandOptions& c) {
       return InvalidArgument("--pixel '" + c.pixel + "': expected X,Y");
     o.hint_x = v[0], o.hint_y = v[1];
   }
-  if (c.threshold >= 0) o.diff_threshold = c.threshold;
+  // One number for the user: the first look, the quiet background and the
+  // pan mosaic all use it (the noise floor still raises noisy pixels).
+  if (c.threshold >= 0) o.diff_threshold = o.quiet_threshold = c.threshold;
+  o.num_threads = c.threads;
   if (c.sigma >= 0) o.blur_sigma = c.sigma;
   KEYANIM_RETURN_IF_ERROR(o.Validate());
   return o;

@@ -36,15 +36,23 @@ inline void SelectRank(const std::vector<const uint8_t*>& values, const std::vec
 #if CV_SIMD
       // A lane's comparison is 0xff when true: subtracting it (wrapping;
       // operator- saturates on 8-bit lanes) adds 1.
-      const cv::v_uint8 b = cv::vx_setall_u8(static_cast<uint8_t>(bit));
+      const cv::v_uint8 bitv = cv::vx_setall_u8(static_cast<uint8_t>(bit));
       for (; i + cv::v_uint8::nlanes <= n; i += cv::v_uint8::nlanes) {
-        const cv::v_uint8 lt = cv::vx_load(v + i) < (cv::vx_load(ok + i) | b);
+        const cv::v_uint8 lt = cv::vx_load(v + i) < (cv::vx_load(ok + i) | bitv);
         cv::v_store(lk + i, cv::v_sub_wrap(cv::vx_load(lk + i), lt));
       }
 #endif
       for (; i < n; ++i) lk[i] += v[i] < (ok[i] | bit);
     }
-    for (int j = 0; j < len; ++j)
+    int j = 0;
+#if CV_SIMD
+    const cv::v_uint8 bitv = cv::vx_setall_u8(static_cast<uint8_t>(bit));
+    for (; j + cv::v_uint8::nlanes <= len; j += cv::v_uint8::nlanes) {
+      const cv::v_uint8 keep = cv::vx_load(less + j) <= cv::vx_load(rank + j);
+      cv::v_store(out + j, cv::vx_load(out + j) | (keep & bitv));
+    }
+#endif
+    for (; j < len; ++j)
       if (less[j] <= rank[j]) out[j] |= bit;
   }
 }

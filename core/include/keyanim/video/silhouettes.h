@@ -74,8 +74,10 @@ struct SilhouetteOptions {
   // fraction of the mask's area are filled.
   double max_hole_fraction = 0.01;
   // Frames sampled (evenly over the clip) for the median background / mosaic:
-  // between n and 2n - 1 are kept. 3..127.
-  int background_samples = 48;
+  // between n and 2n - 1 are kept. 3..127. (On the pan clips 32 and 48 give
+  // the same mean IoU within 0.007 either way; 32 halves the mosaic's work
+  // on clips of 64 to 95 frames.)
+  int background_samples = 32;
   // kAuto: a camera moving more than this many pixels over the clip is a pan.
   double pan_min_motion_px = 2.0;
   // Two-pass methods (median, pan) keep decoded frames up to this many bytes

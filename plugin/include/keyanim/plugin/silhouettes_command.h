@@ -19,7 +19,8 @@ struct SilhouettesCommandOptions {
   std::string truth;            // folder of exact masks %04d.png: print per-frame / mean IoU
   std::string color;            // colour hint "B,G,R" (method color)
   std::string pixel;            // pixel hint "X,Y" of frame 0 (method color)
-  int threshold = -1;           // background difference threshold (-1: library default)
+  int threshold = -1;           // foreground threshold, 1..254 (-1: library defaults)
+  int threads = 0;              // segmenting threads (0: one per core)
   double sigma = -1;            // blur sigma in output pixels (-1: library default)
   bool json = false;            // machine-readable summary on stdout
   bool quiet = false;           // no progress bar, no informational output

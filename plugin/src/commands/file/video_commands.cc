@@ -30,7 +30,11 @@ class SilhouettesCommand : public Command {
     s.AddFlag(Flag("color", ArgType::kString, "Animal colour hint B,G,R (method color)"));
     s.AddFlag(
         Flag("pixel", ArgType::kString, "A pixel X,Y of the animal in frame 0 (method color)"));
-    s.AddFlag(Flag("threshold", ArgType::kInt, "Background difference threshold (0..255)"));
+    s.AddFlag(Flag("threshold", ArgType::kInt,
+                   "Foreground threshold on the background difference (1..254; default 20 for "
+                   "the first look, 16 against the learnt background)"));
+    s.AddFlag(Flag("threads", ArgType::kInt, "Threads segmenting frames (0: one per core)")
+                  .Default(d.threads));
     s.AddFlag(Flag("sigma", ArgType::kDouble, "Blur sigma in silhouette pixels"));
     s.AddFlag(Flag("json", ArgType::kBool, "Print a JSON summary on stdout"));
     return s;
@@ -46,6 +50,7 @@ class SilhouettesCommand : public Command {
     Read(args, "color", &o.color);
     Read(args, "pixel", &o.pixel);
     Read(args, "threshold", &o.threshold);
+    Read(args, "threads", &o.threads);
     Read(args, "sigma", &o.sigma);
     Read(args, "json", &o.json);
     o.quiet = host.Quiet();
