@@ -116,6 +116,24 @@ void SubtractAt(const Image& frame, const Subtractor& s, int x, int y, bool supp
 // Frames are shared out over `lanes` threads (the result does not depend on it).
 void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
                      double max_hole_fraction, Subtractor* s, int lanes = 1);
+// LearnNoiseFloor for frames that arrive one at a time (from a decoder, so
+// the first looks overlap the decoding): Look(frame) for each, in any order
+// that LearnNoiseFloor would be given them, then Apply. Apply(s) equals
+// LearnNoiseFloor(the looked-at frames, ..., s) for the subtractor it was
+// built from. The first 255 frames count. Not for two threads at once.
+class NoiseFloorLearner {
+ public:
+  NoiseFloorLearner(const Subtractor& s, int first_threshold, double max_hole_fraction);
+  ~NoiseFloorLearner();
+  NoiseFloorLearner(const NoiseFloorLearner&) = delete;
+  NoiseFloorLearner& operator=(const NoiseFloorLearner&) = delete;
+  void Look(const Image& frame);
+  void Apply(Subtractor* s, int lanes = 1) const;
+
+ private:
+  struct State;  // OpenCV matrices, defined in opencv_segmentation.cc
+  std::unique_ptr<State> state_;
+};
 
 // Per-pixel median (per channel) of same-sized BGR frames.
 Image MedianImage(const std::vector<const Image*>& frames);

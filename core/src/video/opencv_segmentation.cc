@@ -439,27 +439,25 @@ void DifferenceAwayFromAnimal(const Image& frame, const Subtractor& first, doubl
 
 }  // namespace
 
-void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
-                     double max_hole_fraction, Subtractor* s, int lanes) {
+namespace {
+
+Subtractor FirstLook(const Subtractor& s, int first_threshold) {
+  Subtractor first = s;
+  std::fill(first.threshold.data.begin(), first.threshold.data.end(),
+            static_cast<uint8_t>(std::clamp(first_threshold, 0, 255)));
+  return first;
+}
+
+// LearnNoiseFloor's second half: per pixel, the kPercentile rank among the
+// frames where the animal is away (their 255s sort after it). Most background
+// pixels sit inside their 3x3 range in most frames: the value is then 0.
+void RaiseThresholds(const std::vector<cv::Mat>& diffs, const std::vector<cv::Mat>& near, int lanes,
+                     Subtractor* s) {
   constexpr double kPercentile = 0.75;  // robust to frames where a leg was missed
   constexpr int kMargin = 3, kMaxThreshold = 60, kMinSamples = 3;
   const int px = static_cast<int>(s->threshold.data.size());
-  const int n = std::min<int>(static_cast<int>(frames.size()), 255);  // counted in bytes
+  const int n = std::min<int>(static_cast<int>(diffs.size()), 255);  // counted in bytes
   lanes = std::max(1, lanes);
-  Subtractor first = *s;
-  std::fill(first.threshold.data.begin(), first.threshold.data.end(),
-            static_cast<uint8_t>(std::clamp(first_threshold, 0, 255)));
-  std::vector<cv::Mat> diffs(n), near(n);
-  RunLanes(lanes, [&](int l) {
-    Workspace ws;
-    PixelBox around;
-    for (int k = l; k < n; k += lanes)
-      DifferenceAwayFromAnimal(*frames[k], first, max_hole_fraction, &ws, &around, &diffs[k],
-                               &near[k]);
-  });
-  // Per pixel, the kPercentile rank among the frames where the animal is
-  // away (their 255s sort after it). Most background pixels sit inside
-  // their 3x3 range in most frames: the value is then 0.
   std::vector<uint8_t> count(px, 0), rank(px, 0), value(px);
   for (int k = 0; k < n; ++k) {
     const uint8_t* m = near[k].ptr<uint8_t>(0);
@@ -481,6 +479,52 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
     const int t = std::min(kMaxThreshold, value[i] + kMargin);
     s->threshold.data[i] = static_cast<uint8_t>(std::max<int>(s->threshold.data[i], t));
   }
+}
+
+}  // namespace
+
+void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
+                     double max_hole_fraction, Subtractor* s, int lanes) {
+  const int n = std::min<int>(static_cast<int>(frames.size()), 255);  // counted in bytes
+  lanes = std::max(1, lanes);
+  const Subtractor first = FirstLook(*s, first_threshold);
+  std::vector<cv::Mat> diffs(n), near(n);
+  RunLanes(lanes, [&](int l) {
+    Workspace ws;
+    PixelBox around;
+    for (int k = l; k < n; k += lanes)
+      DifferenceAwayFromAnimal(*frames[k], first, max_hole_fraction, &ws, &around, &diffs[k],
+                               &near[k]);
+  });
+  RaiseThresholds(diffs, near, lanes, s);
+}
+
+struct NoiseFloorLearner::State {
+  Subtractor first;
+  double max_hole_fraction = 0;
+  Workspace ws;
+  PixelBox around;
+  std::vector<cv::Mat> diffs, near;
+};
+
+NoiseFloorLearner::NoiseFloorLearner(const Subtractor& s, int first_threshold,
+                                     double max_hole_fraction)
+    : state_(std::make_unique<State>()) {
+  state_->first = FirstLook(s, first_threshold);
+  state_->max_hole_fraction = max_hole_fraction;
+}
+NoiseFloorLearner::~NoiseFloorLearner() = default;
+
+void NoiseFloorLearner::Look(const Image& frame) {
+  State& st = *state_;
+  if (st.diffs.size() >= 255) return;  // counted in bytes
+  st.diffs.emplace_back(), st.near.emplace_back();
+  DifferenceAwayFromAnimal(frame, st.first, st.max_hole_fraction, &st.ws, &st.around,
+                           &st.diffs.back(), &st.near.back());
+}
+
+void NoiseFloorLearner::Apply(Subtractor* s, int lanes) const {
+  RaiseThresholds(state_->diffs, state_->near, lanes, s);
 }
 
 }  // namespace internal

@@ -5,10 +5,9 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "background_model.h"
 #include "base/lanes.h"
@@ -150,6 +149,9 @@ double MotionRange(const std::vector<Offset>& offsets) {
   return std::max(hi[0] - lo[0], hi[1] - lo[1]);
 }
 
+// Frames the noise floor is learnt on.
+constexpr int kNoiseFloorFrames = 16;
+
 // Fixed camera: the subtraction thresholds, from up to 16 of the sampled frames.
 void PrepareSubtractor(const std::vector<const Image*>& samples, const SilhouetteOptions& options,
                        Plan* plan) {
@@ -157,10 +159,40 @@ void PrepareSubtractor(const std::vector<const Image*>& samples, const Silhouett
   plan->subtractor = internal::MakeSubtractor(plan->background, quiet);
   if (options.quiet_threshold == 0) return;
   std::vector<const Image*> some;
-  const size_t n = samples.size(), k = std::min<size_t>(n, 16);
+  const size_t n = samples.size(), k = std::min<size_t>(n, kNoiseFloorFrames);
   for (size_t i = 0; i < k; ++i) some.push_back(samples[i * n / k]);
   internal::LearnNoiseFloor(some, options.diff_threshold, options.max_hole_fraction,
                             &plan->subtractor, plan->lanes);
+}
+
+// Fixed camera with a background image. The noise floor is learnt on the
+// clip's first frames as they decode (the first looks overlap the decoder:
+// on a 12-frame clip that work is most of the extraction); those frames are
+// kept and segmented first, and the rest streams on (one decode, no cache).
+Status PrepareGivenBackground(FrameSource& src, const std::string& bg,
+                              const SilhouetteOptions& options, Plan* plan) {
+  KEYANIM_ASSIGN_OR_RETURN(plan->background, ReadImage(bg, 3));
+  if (plan->background.width != src.width() || plan->background.height != src.height())
+    return InvalidArgument(bg + ": background is " + std::to_string(plan->background.width) + "x" +
+                           std::to_string(plan->background.height) + ", " + BaseName(src.path()) +
+                           " frames are " + std::to_string(src.width()) + "x" +
+                           std::to_string(src.height()));
+  plan->method = SilhouetteMethod::kBackground, plan->background_path = bg;
+  plan->cache.whole_clip = false;
+  const int quiet = options.quiet_threshold > 0 ? options.quiet_threshold : options.diff_threshold;
+  plan->subtractor = internal::MakeSubtractor(plan->background, quiet);
+  std::optional<internal::NoiseFloorLearner> learner;
+  if (options.quiet_threshold != 0)
+    learner.emplace(plan->subtractor, options.diff_threshold, options.max_hole_fraction);
+  Image frame;
+  while (plan->cache.frames.size() < kNoiseFloorFrames) {
+    KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
+    if (!got) break;
+    plan->cache.frames.push_back(std::make_shared<const Image>(std::move(frame)));
+    if (learner) learner->Look(*plan->cache.frames.back());
+  }
+  if (learner) learner->Apply(&plan->subtractor, plan->lanes);
+  return Status::Ok();
 }
 
 // Decides the method and runs the first pass where the method needs one.
@@ -171,32 +203,8 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   if (m == SilhouetteMethod::kColor) return (plan->method = m, Status::Ok());
   std::string bg = options.background_path;
   if (bg.empty() && m != SilhouetteMethod::kPan) bg = SiblingBackground(input);
-  if (!bg.empty() && m != SilhouetteMethod::kPan) {
-    KEYANIM_ASSIGN_OR_RETURN(plan->background, ReadImage(bg, 3));
-    if (plan->background.width != src.width() || plan->background.height != src.height())
-      return InvalidArgument(bg + ": background is " + std::to_string(plan->background.width) +
-                             "x" + std::to_string(plan->background.height) + ", " +
-                             BaseName(src.path()) + " frames are " + std::to_string(src.width()) +
-                             "x" + std::to_string(src.height()));
-    plan->method = SilhouetteMethod::kBackground, plan->background_path = bg;
-    // The noise floor is learnt on the clip's first frames, which are kept
-    // and segmented first; the rest streams on (one decode, no clip cache).
-    plan->cache.whole_clip = false;
-    Image frame;
-    while (plan->cache.frames.size() < 16) {
-      KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
-      if (!got) break;
-      plan->cache.frames.push_back(std::make_shared<const Image>(std::move(frame)));
-    }
-    std::vector<const Image*> head;
-    for (const SharedFrame& f : plan->cache.frames) head.push_back(f.get());
-    auto Q0 = std::chrono::steady_clock::now();
-    PrepareSubtractor(head, options, plan);
-    if (getenv("KA_PROF"))
-      fprintf(stderr, "subtractor %.2f ms\n",
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - Q0).count() * 1e3);
-    return Status::Ok();
-  }
+  if (!bg.empty() && m != SilhouetteMethod::kPan)
+    return PrepareGivenBackground(src, bg, options, plan);
   const bool track = m != SilhouetteMethod::kBackground;
   FrameSampler sampler(options.background_samples);
   KEYANIM_RETURN_IF_ERROR(Scan(src, track, plan, &sampler, progress, 0.4));
@@ -447,22 +455,13 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   FrameSource* src = &prefetch;
   Plan plan;
   plan.lanes = internal::LaneCount(options.num_threads);
-  auto T0 = std::chrono::steady_clock::now();
-  auto LAP = [&](const char* what) {
-    auto t = std::chrono::steady_clock::now();
-    if (getenv("KA_PROF"))
-      fprintf(stderr, "%s %.2f ms\n", what, std::chrono::duration<double>(t - T0).count() * 1e3);
-    T0 = t;
-  };
   KEYANIM_RETURN_IF_ERROR(Prepare(*src, input, options, &plan, progress));
-  LAP("prepare");
   Silhouettes s;
   s.source = input, s.method = plan.method, s.background = plan.background_path;
   s.width = options.width, s.height = options.height, s.blur_sigma = options.blur_sigma;
   s.frame_width = src->width(), s.frame_height = src->height();
   std::vector<BoxMask> boxes;
   KEYANIM_RETURN_IF_ERROR(SegmentAll(*src, options, &plan, &s, &boxes, progress));
-  LAP("segment");
   const int lanes = plan.lanes;
   plan = Plan();  // the cache and the mosaic are no longer needed
   ChooseCrop(options, &s);
@@ -476,7 +475,6 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
       boxes[i].mask = Image();
     }
   });
-  LAP("crop");
   Report(progress, 1.0, "silhouettes");
   KEYANIM_RETURN_IF_ERROR(s.Validate());
   return s;
