@@ -48,12 +48,16 @@ void BM_SilhouettesVsDecode(benchmark::State& state, const std::string& clip) {
   std::string method;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
-    auto src = keyanim::FrameSource::Open(clip);
-    if (!src.ok()) return state.SkipWithError(src.status().message().c_str());
-    keyanim::Image f;
     int n = 0;
-    while (*(*src)->Next(&f)) ++n;
-    benchmark::DoNotOptimize(f.data.data());
+    {
+      // Open, decode every frame, close: what the extraction does with the
+      // video too (its time includes closing the file).
+      auto src = keyanim::FrameSource::Open(clip);
+      if (!src.ok()) return state.SkipWithError(src.status().message().c_str());
+      keyanim::Image f;
+      while (*(*src)->Next(&f)) ++n;
+      benchmark::DoNotOptimize(f.data.data());
+    }
     decode_s += Seconds(t0);
     t0 = std::chrono::steady_clock::now();
     auto s = keyanim::ExtractSilhouettes(clip, {});

@@ -117,8 +117,8 @@ void SubtractAt(const Image& frame, const Subtractor& s, int x, int y, bool supp
 void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
                      double max_hole_fraction, Subtractor* s, int lanes = 1);
 // LearnNoiseFloor for frames that arrive one at a time (from a decoder, so
-// the first looks overlap the decoding): Look(frame) for each, in any order
-// that LearnNoiseFloor would be given them, then Apply. Apply(s) equals
+// the first looks overlap the decoding): Look(frame) for each, in the order
+// LearnNoiseFloor would be given them, then Apply. Apply(s) equals
 // LearnNoiseFloor(the looked-at frames, ..., s) for the subtractor it was
 // built from. The first 255 frames count. Not for two threads at once.
 class NoiseFloorLearner {
@@ -129,6 +129,9 @@ class NoiseFloorLearner {
   NoiseFloorLearner& operator=(const NoiseFloorLearner&) = delete;
   void Look(const Image& frame);
   void Apply(Subtractor* s, int lanes = 1) const;
+  // Per looked-at frame, NearBox of its first-look mask: where the final
+  // segmentation of that frame will find the animal (a CleanMaskNear hint).
+  const std::vector<PixelBox>& hints() const;
 
  private:
   struct State;  // OpenCV matrices, defined in opencv_segmentation.cc

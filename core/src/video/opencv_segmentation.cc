@@ -411,30 +411,38 @@ Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows) {
 
 namespace {
 
+// Where the animal was in one first look: `near` (255) over `roi`, the
+// cleaned mask grown by 3 pixels; empty when no animal was found.
+struct NearAnimal {
+  cv::Rect roi;
+  cv::Mat near;
+};
+
 // The first look at one frame for LearnNoiseFloor: its difference to the
-// background, and `near` (255) wherever the animal is (the first pass's
-// cleaned mask grown by 3 pixels), where the difference is set to 255 so that
-// it sorts after every pixel that counts.
+// background, set to 255 where the animal is near (so that it sorts after
+// every pixel that counts), and where that is.
 void DifferenceAwayFromAnimal(const Image& frame, const Subtractor& first, double max_hole_fraction,
-                              Workspace* ws, PixelBox* around, cv::Mat* diff, cv::Mat* near) {
+                              Workspace* ws, PixelBox* around, Image* raw, cv::Mat* diff,
+                              NearAnimal* animal) {
   static const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7));
   Workspace::Buffers& b = ws->buffers();
-  Image raw;
   Difference(frame, first, Origin{}, diff);
-  *near = cv::Mat::zeros(diff->rows, diff->cols, CV_8U);
-  Threshold(*diff, first.threshold, Origin{}, &b.local, &raw);
-  const CleanedMask c = CleanMaskNear(raw, max_hole_fraction, *around, ws);
-  *around = NearBox(c.moments, raw.width, raw.height);
+  Threshold(*diff, first.threshold, Origin{}, &b.local, raw);
+  const CleanedMask c = CleanMaskNear(*raw, max_hole_fraction, *around, ws);
+  *around = NearBox(c.moments, raw->width, raw->height);
+  *animal = NearAnimal();
   if (c.moments.area == 0) return;
-  // The dilation is zero but within 3 pixels of the mask's box: dilate
-  // only there (the ROI's neighbours outside it are the mask's zeros).
-  const Image full = FullMask(c, raw.width, raw.height);
+  // The dilation is zero beyond 3 pixels of the mask's box: dilate only
+  // there (outside the patch is background, which dilation's default
+  // border treats the same way).
   const MaskMoments& m = c.moments;
-  const cv::Rect roi = cv::Rect(m.box_x - 3, m.box_y - 3, m.box_width + 6, m.box_height + 6) &
-                       cv::Rect(0, 0, raw.width, raw.height);
-  cv::Mat in_roi = (*near)(roi);
-  cv::dilate(View(full)(roi), in_roi, grow);
-  (*diff)(roi).setTo(255, in_roi);
+  animal->roi = cv::Rect(m.box_x - 3, m.box_y - 3, m.box_width + 6, m.box_height + 6) &
+                cv::Rect(0, 0, raw->width, raw->height);
+  cv::Mat patch = cv::Mat::zeros(animal->roi.size(), CV_8U);
+  View(c.box).copyTo(
+      patch(cv::Rect(m.box_x - animal->roi.x, m.box_y - animal->roi.y, m.box_width, m.box_height)));
+  cv::dilate(patch, animal->near, grow);
+  (*diff)(animal->roi).setTo(255, animal->near);
 }
 
 }  // namespace
@@ -451,17 +459,22 @@ Subtractor FirstLook(const Subtractor& s, int first_threshold) {
 // LearnNoiseFloor's second half: per pixel, the kPercentile rank among the
 // frames where the animal is away (their 255s sort after it). Most background
 // pixels sit inside their 3x3 range in most frames: the value is then 0.
-void RaiseThresholds(const std::vector<cv::Mat>& diffs, const std::vector<cv::Mat>& near, int lanes,
-                     Subtractor* s) {
+void RaiseThresholds(const std::vector<cv::Mat>& diffs, const std::vector<NearAnimal>& animals,
+                     int lanes, Subtractor* s) {
   constexpr double kPercentile = 0.75;  // robust to frames where a leg was missed
   constexpr int kMargin = 3, kMaxThreshold = 60, kMinSamples = 3;
   const int px = static_cast<int>(s->threshold.data.size());
   const int n = std::min<int>(static_cast<int>(diffs.size()), 255);  // counted in bytes
   lanes = std::max(1, lanes);
-  std::vector<uint8_t> count(px, 0), rank(px, 0), value(px);
+  std::vector<uint8_t> count(px, static_cast<uint8_t>(n)), rank(px, 0), value(px);
+  const int width = s->threshold.width;
   for (int k = 0; k < n; ++k) {
-    const uint8_t* m = near[k].ptr<uint8_t>(0);
-    for (int i = 0; i < px; ++i) count[i] += m[i] == 0;
+    const NearAnimal& a = animals[k];
+    for (int y = 0; y < a.roi.height; ++y) {
+      const uint8_t* m = a.near.ptr<uint8_t>(y);
+      uint8_t* c = &count[static_cast<size_t>(a.roi.y + y) * width + a.roi.x];
+      for (int x = 0; x < a.roi.width; ++x) c[x] -= m[x] != 0;
+    }
   }
   for (int i = 0; i < px; ++i)
     if (count[i] >= kMinSamples) rank[i] = static_cast<uint8_t>(kPercentile * (count[i] - 1));
@@ -488,15 +501,17 @@ void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshol
   const int n = std::min<int>(static_cast<int>(frames.size()), 255);  // counted in bytes
   lanes = std::max(1, lanes);
   const Subtractor first = FirstLook(*s, first_threshold);
-  std::vector<cv::Mat> diffs(n), near(n);
+  std::vector<cv::Mat> diffs(n);
+  std::vector<NearAnimal> animals(n);
   RunLanes(lanes, [&](int l) {
     Workspace ws;
     PixelBox around;
+    Image raw;
     for (int k = l; k < n; k += lanes)
-      DifferenceAwayFromAnimal(*frames[k], first, max_hole_fraction, &ws, &around, &diffs[k],
-                               &near[k]);
+      DifferenceAwayFromAnimal(*frames[k], first, max_hole_fraction, &ws, &around, &raw, &diffs[k],
+                               &animals[k]);
   });
-  RaiseThresholds(diffs, near, lanes, s);
+  RaiseThresholds(diffs, animals, lanes, s);
 }
 
 struct NoiseFloorLearner::State {
@@ -504,7 +519,10 @@ struct NoiseFloorLearner::State {
   double max_hole_fraction = 0;
   Workspace ws;
   PixelBox around;
-  std::vector<cv::Mat> diffs, near;
+  Image raw;
+  std::vector<cv::Mat> diffs;
+  std::vector<NearAnimal> animals;
+  std::vector<PixelBox> hints;
 };
 
 NoiseFloorLearner::NoiseFloorLearner(const Subtractor& s, int first_threshold,
@@ -518,13 +536,16 @@ NoiseFloorLearner::~NoiseFloorLearner() = default;
 void NoiseFloorLearner::Look(const Image& frame) {
   State& st = *state_;
   if (st.diffs.size() >= 255) return;  // counted in bytes
-  st.diffs.emplace_back(), st.near.emplace_back();
-  DifferenceAwayFromAnimal(frame, st.first, st.max_hole_fraction, &st.ws, &st.around,
-                           &st.diffs.back(), &st.near.back());
+  st.diffs.emplace_back(), st.animals.emplace_back();
+  DifferenceAwayFromAnimal(frame, st.first, st.max_hole_fraction, &st.ws, &st.around, &st.raw,
+                           &st.diffs.back(), &st.animals.back());
+  st.hints.push_back(st.around);
 }
 
+const std::vector<PixelBox>& NoiseFloorLearner::hints() const { return state_->hints; }
+
 void NoiseFloorLearner::Apply(Subtractor* s, int lanes) const {
-  RaiseThresholds(state_->diffs, state_->near, lanes, s);
+  RaiseThresholds(state_->diffs, state_->animals, lanes, s);
 }
 
 }  // namespace internal

@@ -88,6 +88,9 @@ struct Plan {
   std::vector<Offset> offsets;  // per frame, pan only
   FrameCache cache;
   int lanes = 1;  // threads segmenting frames
+  // Where the first frames' animals are, known before pass 2 (fixed camera:
+  // the noise floor's first looks). Cleaning hints; exact whatever they say.
+  std::vector<internal::PixelBox> hints;
 };
 
 // One segmenting thread's scratch, reused from frame to frame.
@@ -191,7 +194,10 @@ Status PrepareGivenBackground(FrameSource& src, const std::string& bg,
     plan->cache.frames.push_back(std::make_shared<const Image>(std::move(frame)));
     if (learner) learner->Look(*plan->cache.frames.back());
   }
-  if (learner) learner->Apply(&plan->subtractor, plan->lanes);
+  if (learner) {
+    learner->Apply(&plan->subtractor, plan->lanes);
+    plan->hints = learner->hints();
+  }
   return Status::Ok();
 }
 
@@ -297,8 +303,10 @@ void SegmentBatch(const std::vector<const Image*>& batch, int m, int first,
         (*results)[k] = st;
         continue;
       }
+      const size_t i = static_cast<size_t>(first + k);
+      const internal::PixelBox& hint = i < plan.hints.size() ? plan.hints[i] : lane.near;
       internal::CleanedMask c =
-          internal::CleanMaskNear(lane.raw, options.max_hole_fraction, lane.near, &lane.workspace);
+          internal::CleanMaskNear(lane.raw, options.max_hole_fraction, hint, &lane.workspace);
       lane.near = internal::NearBox(c.moments, batch[k]->width, batch[k]->height);
       (*results)[k] = std::move(c);
     }
