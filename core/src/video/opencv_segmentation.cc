@@ -84,13 +84,21 @@ int Label(const cv::Mat& bin, int connectivity, internal::Workspace::Buffers& b)
   const int n = cv::connectedComponents(bin, b.labels, connectivity, CV_32S);
   b.stats.assign(n, internal::ComponentStats{0, bin.cols, bin.rows, -1, -1});
   internal::ComponentStats* st = b.stats.data();
+  // By runs of one label, skipping background four pixels at a time: most
+  // of a region is background, and a per-pixel branch on it was most of
+  // the labelling's cost.
+  const int w = b.labels.cols;
   for (int y = 0; y < b.labels.rows; ++y) {
     const int* l = b.labels.ptr<int>(y);
-    for (int x = 0; x < b.labels.cols; ++x) {
-      if (!l[x]) continue;
-      internal::ComponentStats& c = st[l[x]];
-      ++c.area;
-      c.x0 = std::min(c.x0, x), c.x1 = std::max(c.x1, x);
+    for (int x = 0; x < w;) {
+      while (x + 4 <= w && (l[x] | l[x + 1] | l[x + 2] | l[x + 3]) == 0) x += 4;
+      while (x < w && !l[x]) ++x;
+      if (x >= w) break;
+      const int v = l[x], start = x;
+      while (x < w && l[x] == v) ++x;
+      internal::ComponentStats& c = st[v];
+      c.area += x - start;
+      c.x0 = std::min(c.x0, start), c.x1 = std::max(c.x1, x - 1);
       c.y0 = std::min(c.y0, y), c.y1 = std::max(c.y1, y);
     }
   }
