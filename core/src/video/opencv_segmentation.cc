@@ -309,13 +309,18 @@ void Difference(const Image& frame, const internal::Subtractor& s, Origin o, cv:
     int i = 0;
 #if CV_SIMD
     constexpr int kLanes = cv::v_uint8::nlanes;
+    // The per-byte distance needs no channel order, so it is taken on the
+    // interleaved bytes and only the result is deinterleaved (one shuffle
+    // instead of one each for the frame, lo and hi).
+    alignas(64) uint8_t m[3 * kLanes];
     for (; i + kLanes <= n; i += kLanes, f += 3 * kLanes, lo += 3 * kLanes, hi += 3 * kLanes) {
-      cv::v_uint8 f0, f1, f2, l0, l1, l2, h0, h1, h2;
-      cv::v_load_deinterleave(f, f0, f1, f2);
-      cv::v_load_deinterleave(lo, l0, l1, l2);
-      cv::v_load_deinterleave(hi, h0, h1, h2);
-      const cv::v_uint8 m0 = cv::v_max(f0 - h0, l0 - f0), m1 = cv::v_max(f1 - h1, l1 - f1),
-                        m2 = cv::v_max(f2 - h2, l2 - f2);
+      for (int j = 0; j < 3; ++j) {
+        const cv::v_uint8 fv = cv::v_load(f + j * kLanes);
+        cv::v_store(m + j * kLanes, cv::v_max(fv - cv::v_load(hi + j * kLanes),
+                                              cv::v_load(lo + j * kLanes) - fv));
+      }
+      cv::v_uint8 m0, m1, m2;
+      cv::v_load_deinterleave(m, m0, m1, m2);
       cv::v_store(d + i, cv::v_max(m0, cv::v_max(m1, m2)));
     }
 #endif
