@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -21,11 +22,21 @@ inline int LaneCount(int requested) {
 // their own scratch buffers (a frame-sized workspace per lane, allocated
 // once), and a batch of frames costs milliseconds, so creating a thread per
 // batch (~50 us) is noise.
+// If the system refuses a thread, its lanes run on the calling thread
+// instead: slower, same result, no exception out of the library.
 template <typename Body>
 void RunLanes(int lanes, Body&& body) {
   std::vector<std::thread> threads;
-  for (int l = 1; l < lanes; ++l) threads.emplace_back([&body, l] { body(l); });
+  int started = 1;
+  for (; started < lanes; ++started) {
+    try {
+      threads.emplace_back([&body, l = started] { body(l); });
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
   body(0);
+  for (int l = started; l < lanes; ++l) body(l);
   for (std::thread& t : threads) t.join();
 }
 

@@ -270,6 +270,41 @@ TEST(ExtractSilhouettes, SecondDecodeMatchesTheFrameCache) {
   }
 }
 
+TEST(ExtractSilhouettes, SameResultOnAnyNumberOfThreads) {
+  // The bundled plate (fixed camera, noise floor) and a synthetic pan with
+  // 40 frames (more than two batches of 16), on 1, 2 and 3 lanes: every
+  // silhouette, measurement and camera offset identical, masks in order.
+  const std::string pan = testing::TempDir("sil_threads") + "/frames";
+  fs::create_directories(pan);
+  for (int i = 0; i < 40; ++i)
+    ASSERT_TRUE(WriteImage(Frame(pan, i), Scene(160, 90, 3.0 * i, 0.5 * i, true, 80, 45)).ok());
+  for (const std::string& input :
+       {testing::AssetsDir() + "/clips/horse_breed_gallop_plate/clip.mp4", pan}) {
+    std::vector<Silhouettes> runs;
+    for (int threads : {1, 2, 3}) {
+      SilhouetteOptions o;
+      o.num_threads = threads;
+      int next = 0;
+      o.on_mask = [&](int i, const Image&) {
+        return i == next++ ? Status::Ok() : Internal("mask " + std::to_string(i) + " out of order");
+      };
+      Result<Silhouettes> s = ExtractSilhouettes(input, o);
+      ASSERT_TRUE(s.ok()) << input << ": " << s.status().message();
+      EXPECT_EQ(next, s->size());
+      runs.push_back(std::move(*s));
+    }
+    for (size_t r = 1; r < runs.size(); ++r) {
+      ASSERT_EQ(runs[r].size(), runs[0].size());
+      EXPECT_EQ(runs[r].method, runs[0].method);
+      for (int i = 0; i < runs[0].size(); ++i) {
+        EXPECT_EQ(runs[r].images[i].data, runs[0].images[i].data) << input << " frame " << i;
+        EXPECT_EQ(runs[r].frames[i].area, runs[0].frames[i].area);
+        EXPECT_EQ(runs[r].frames[i].camera_x, runs[0].frames[i].camera_x);
+      }
+    }
+  }
+}
+
 TEST(FrameSource, StreamsTheBundledClipAndRewinds) {
   const std::string path = testing::AssetsDir() + "/clips/horse_breed_gallop_plate/clip.mp4";
   Result<std::unique_ptr<FrameSource>> src = FrameSource::Open(path);
