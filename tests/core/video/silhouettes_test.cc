@@ -94,16 +94,18 @@ TEST(ExtractSilhouettes, PanningCameraRecoversOffsetsAndMasks) {
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_EQ(s->method, SilhouetteMethod::kPan);
   for (int i = 0; i < n; ++i) {
-    // Frame-to-frame x steps within 0.2 px; chaining them drifts by < 0.1 px a
-    // frame (a known limit: phase correlation's sub-pixel bias).
+    // Frame-to-frame steps within 0.05 px (measured: 0.003 across, 0.008
+    // down), and the chained offsets within 0.1 px after 15 frames (0.014).
     if (i > 0) {
-      EXPECT_NEAR(s->frames[i].camera_x - s->frames[i - 1].camera_x, cam(i)[0] - cam(i - 1)[0], 0.2)
+      EXPECT_NEAR(s->frames[i].camera_x - s->frames[i - 1].camera_x, cam(i)[0] - cam(i - 1)[0],
+                  0.05)
           << "frame " << i;
-      // y: the texture varies slowly along y, sub-pixel y is weaker (0.4).
-      EXPECT_NEAR(s->frames[i].camera_y - s->frames[i - 1].camera_y, cam(i)[1] - cam(i - 1)[1], 0.4)
+      EXPECT_NEAR(s->frames[i].camera_y - s->frames[i - 1].camera_y, cam(i)[1] - cam(i - 1)[1],
+                  0.05)
           << "frame " << i;
     }
-    EXPECT_NEAR(s->frames[i].camera_x, cam(i)[0], 0.3 + 0.1 * i) << "frame " << i;
+    EXPECT_NEAR(s->frames[i].camera_x, cam(i)[0], 0.1) << "frame " << i;
+    EXPECT_NEAR(s->frames[i].camera_y, cam(i)[1], 0.1) << "frame " << i;
     EXPECT_NEAR(s->frames[i].centroid_x, 160, 0.5);
     EXPECT_NEAR(s->frames[i].area, M_PI * 24 * 10, 0.06 * M_PI * 240);
   }
