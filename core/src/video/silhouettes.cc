@@ -267,21 +267,27 @@ struct BoxMask {
 };
 
 // Frames segmented together, one lane per thread: enough to keep the lanes
-// busy, few enough that memory does not grow with the clip.
-constexpr int kBatch = 16;
+// busy, few enough that memory does not grow with the clip. Frames already
+// in the cache go in larger batches (fewer lane start-ups; they cost no
+// memory), still small enough for the progress bar to move.
+constexpr int kBatch = 16, kCachedBatch = 128;
 
-// The next up-to-kBatch frames of pass 2, from the cache or the source.
-// Streamed frames are swapped into `owned` (the decoder's buffers, no copy).
+// The next batch of pass 2: up to kCachedBatch frames from the cache, else
+// up to kBatch from the source, swapped into `owned` (the decoder's
+// buffers, no copy).
 Result<int> NextBatch(FrameSource& src, const Plan& plan, int first, bool from_cache,
                       std::vector<Image>* owned, std::vector<const Image*>* batch) {
   const int cached = from_cache ? static_cast<int>(plan.cache.frames.size()) : 0;
+  const int size = first < cached ? std::min(kCachedBatch, cached - first) : kBatch;
+  if (static_cast<int>(batch->size()) < size) batch->resize(size);
   int m = 0;
-  for (; m < kBatch; ++m) {
+  for (; m < size; ++m) {
     if (first + m < cached) {
       (*batch)[m] = plan.cache.frames[first + m].get();
       continue;
     }
     if (from_cache && plan.cache.whole_clip) break;
+    if (static_cast<int>(owned->size()) <= m) owned->resize(m + 1);
     KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&(*owned)[m]));
     if (!got) break;
     (*batch)[m] = &(*owned)[m];
@@ -344,10 +350,11 @@ Status SegmentAll(FrameSource& src, const SilhouetteOptions& options, Plan* plan
   std::vector<Lane> lanes(plan->lanes);
   std::vector<Image> owned(kBatch);
   std::vector<const Image*> batch(kBatch);
-  std::vector<Result<internal::CleanedMask>> results(kBatch, internal::CleanedMask());
+  std::vector<Result<internal::CleanedMask>> results;
   for (int first = 0;;) {
     KEYANIM_ASSIGN_OR_RETURN(int m, NextBatch(src, *plan, first, from_cache, &owned, &batch));
     if (m == 0) break;
+    results.assign(m, internal::CleanedMask());
     if (plan->method == SilhouetteMethod::kPan &&
         first + m > static_cast<int>(plan->offsets.size()))
       return DataLoss(src.FrameName(static_cast<int>(plan->offsets.size())) +
