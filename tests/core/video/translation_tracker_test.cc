@@ -2,8 +2,9 @@
 // frame's yaw and pitch, and with a long lens (focal_px ~4700) the background
 // moves by focal_px * d(yaw) across and -focal_px * d(pitch) down the frame.
 // Measured this way (2026-12-15): per-frame error 0.11-0.21 px rms and at
-// most 0.65 px across, 0.07-0.09 px rms down; the tiled phase correlation it
-// replaced gave 0.17-0.20 and 0.11-0.15 px rms. (Both read the pan about
+// most 0.74 px across (one frame of the fox), 0.07-0.09 px rms down; the
+// tiled phase correlation it replaced gave 0.17-0.20 and 0.11-0.15 px rms.
+// The worst single frame is held under a pixel, the mosaic's resolution. (Both read the pan about
 // 1 % short across against this model; the tolerance absorbs that.)
 #include <gtest/gtest.h>
 
@@ -56,7 +57,7 @@ TEST_P(PanTracking, FollowsTheTrueCamera) {
               GetParam(), n, rms[0], worst[0], rms[1], worst[1]);
   EXPECT_LT(rms[0], 0.25);
   EXPECT_LT(rms[1], 0.15);
-  EXPECT_LT(worst[0], 0.75);
+  EXPECT_LT(worst[0], 1.0);
   EXPECT_LT(worst[1], 0.5);
 }
 
