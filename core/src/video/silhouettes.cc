@@ -7,7 +7,9 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <optional>
+#include <system_error>
 
 #include "background_model.h"
 #include "base/lanes.h"
@@ -88,6 +90,8 @@ struct Plan {
   std::vector<Offset> offsets;  // per frame, pan only
   FrameCache cache;
   int lanes = 1;  // threads segmenting frames
+  // The background image, read while the video opens (ReadBackgroundAhead).
+  std::future<Result<Image>> background_read;
   // Where the first frames' animals are, known before pass 2 (fixed camera:
   // the noise floor's first looks). Cleaning hints; exact whatever they say.
   std::vector<internal::PixelBox> hints;
@@ -118,6 +122,27 @@ std::string SiblingBackground(const std::string& input) {
   const fs::path bg = (dir.empty() ? fs::path(".") : dir) / "background.png";
   std::error_code ec;
   return fs::exists(bg, ec) ? bg.string() : std::string();
+}
+
+// The background image a fixed-camera job subtracts: the given one, or
+// background.png beside the input; "" when there is none or the method
+// does not use one.
+std::string BackgroundFor(const std::string& input, const SilhouetteOptions& options) {
+  if (options.method == SilhouetteMethod::kColor || options.method == SilhouetteMethod::kPan)
+    return "";
+  return options.background_path.empty() ? SiblingBackground(input) : options.background_path;
+}
+
+// Starts decoding the background image on another thread, so that it
+// overlaps opening the video (each ~1.5-2.5 ms: a fifth of a 12-frame
+// clip's extraction). Falls back to reading it later if no thread is given.
+std::future<Result<Image>> ReadBackgroundAhead(const std::string& path) {
+  if (path.empty()) return {};
+  try {
+    return std::async(std::launch::async, [path] { return ReadImage(path, 3); });
+  } catch (const std::system_error&) {
+    return {};
+  }
 }
 
 // Pass 1 for the median and pan methods: camera offsets (when `track`),
@@ -174,7 +199,9 @@ void PrepareSubtractor(const std::vector<const Image*>& samples, const Silhouett
 // kept and segmented first, and the rest streams on (one decode, no cache).
 Status PrepareGivenBackground(FrameSource& src, const std::string& bg,
                               const SilhouetteOptions& options, Plan* plan) {
-  KEYANIM_ASSIGN_OR_RETURN(plan->background, ReadImage(bg, 3));
+  KEYANIM_ASSIGN_OR_RETURN(plan->background, plan->background_read.valid()
+                                                 ? plan->background_read.get()
+                                                 : ReadImage(bg, 3));
   if (plan->background.width != src.width() || plan->background.height != src.height())
     return InvalidArgument(bg + ": background is " + std::to_string(plan->background.width) + "x" +
                            std::to_string(plan->background.height) + ", " + BaseName(src.path()) +
@@ -207,10 +234,8 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   plan->cache.budget = options.frame_cache_bytes;
   SilhouetteMethod m = options.method;
   if (m == SilhouetteMethod::kColor) return (plan->method = m, Status::Ok());
-  std::string bg = options.background_path;
-  if (bg.empty() && m != SilhouetteMethod::kPan) bg = SiblingBackground(input);
-  if (!bg.empty() && m != SilhouetteMethod::kPan)
-    return PrepareGivenBackground(src, bg, options, plan);
+  const std::string bg = BackgroundFor(input, options);
+  if (!bg.empty()) return PrepareGivenBackground(src, bg, options, plan);
   const bool track = m != SilhouetteMethod::kBackground;
   FrameSampler sampler(options.background_samples);
   KEYANIM_RETURN_IF_ERROR(Scan(src, track, plan, &sampler, progress, 0.4));
@@ -460,6 +485,8 @@ Status Silhouettes::Validate() const {
 Result<Silhouettes> ExtractSilhouettes(const std::string& input, const SilhouetteOptions& options,
                                        const ProgressFn& progress) {
   KEYANIM_RETURN_IF_ERROR(options.Validate());
+  Plan plan;
+  plan.background_read = ReadBackgroundAhead(BackgroundFor(input, options));
   KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> opened, FrameSource::Open(input));
   // Every pass decodes ahead on a thread of its own while the lanes segment:
   // two batches in flight keep it decoding while a batch is segmented, and
@@ -468,7 +495,6 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   const internal::SerialOpenCV serial;
   prefetch.Start();  // the first frames decode while Prepare reads the background
   FrameSource* src = &prefetch;
-  Plan plan;
   plan.lanes = internal::LaneCount(options.num_threads);
   KEYANIM_RETURN_IF_ERROR(Prepare(*src, input, options, &plan, progress));
   Silhouettes s;
