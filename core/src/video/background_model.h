@@ -108,19 +108,16 @@ Image Subtract(const Image& frame, const Subtractor& s, bool suppress_shadows);
 // inside the subtractor, which must be at least the frame's size.
 void SubtractAt(const Image& frame, const Subtractor& s, int x, int y, bool suppress_shadows,
                 Image* mask, Workspace* ws);
-// Raises the threshold where the background itself differs from how the
-// video shows it (a sharp edge the codec smears, the horizon line): per
-// pixel, a high percentile of the difference over the sampled frames in
-// which the pixel is away from the animal (found with `first_threshold`), plus
-// a small margin. Pixels the animal always covers keep the base threshold.
-// Frames are shared out over `lanes` threads (the result does not depend on it).
-void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
-                     double max_hole_fraction, Subtractor* s, int lanes = 1);
-// LearnNoiseFloor for frames that arrive one at a time (from a decoder, so
-// the first looks overlap the decoding): Look(frame) for each, in the order
-// LearnNoiseFloor would be given them, then Apply. Apply(s) equals
-// LearnNoiseFloor(the looked-at frames, ..., s) for the subtractor it was
-// built from. The first 255 frames count. Not for two threads at once.
+// Raises a subtractor's thresholds where the background itself differs from
+// how the video shows it (a sharp edge the codec smears, the horizon line):
+// per pixel, a high percentile of the difference over the looked-at frames
+// in which the pixel is away from the animal (found with `first_threshold`),
+// plus a small margin. Pixels the animal always covers keep the base
+// threshold. Frames arrive one at a time (from a decoder, so the first looks
+// overlap the decoding): Look(frame) for each, then Apply(s) on the
+// subtractor the learner was built from (the percentile shared out over
+// `lanes` threads; the result does not depend on it). The first 255 frames
+// count. Not for two threads at once.
 class NoiseFloorLearner {
  public:
   NoiseFloorLearner(const Subtractor& s, int first_threshold, double max_hole_fraction);

@@ -316,8 +316,8 @@ void Difference(const Image& frame, const internal::Subtractor& s, Origin o, cv:
     for (; i + kLanes <= n; i += kLanes, f += 3 * kLanes, lo += 3 * kLanes, hi += 3 * kLanes) {
       for (int j = 0; j < 3; ++j) {
         const cv::v_uint8 fv = cv::v_load(f + j * kLanes);
-        cv::v_store(m + j * kLanes, cv::v_max(fv - cv::v_load(hi + j * kLanes),
-                                              cv::v_load(lo + j * kLanes) - fv));
+        cv::v_store(m + j * kLanes,
+                    cv::v_max(fv - cv::v_load(hi + j * kLanes), cv::v_load(lo + j * kLanes) - fv));
       }
       cv::v_uint8 m0, m1, m2;
       cv::v_load_deinterleave(m, m0, m1, m2);
@@ -431,7 +431,7 @@ struct NearAnimal {
   cv::Mat near;
 };
 
-// The first look at one frame for LearnNoiseFloor: its difference to the
+// The first look at one frame for NoiseFloorLearner: its difference to the
 // background, set to 255 where the animal is near (so that it sorts after
 // every pixel that counts), and where that is.
 void DifferenceAwayFromAnimal(const Image& frame, const Subtractor& first, double max_hole_fraction,
@@ -458,10 +458,6 @@ void DifferenceAwayFromAnimal(const Image& frame, const Subtractor& first, doubl
   (*diff)(animal->roi).setTo(255, animal->near);
 }
 
-}  // namespace
-
-namespace {
-
 Subtractor FirstLook(const Subtractor& s, int first_threshold) {
   Subtractor first = s;
   std::fill(first.threshold.data.begin(), first.threshold.data.end(),
@@ -469,7 +465,7 @@ Subtractor FirstLook(const Subtractor& s, int first_threshold) {
   return first;
 }
 
-// LearnNoiseFloor's second half: per pixel, the kPercentile rank among the
+// NoiseFloorLearner::Apply: per pixel, the kPercentile rank among the
 // frames where the animal is away (their 255s sort after it). Most background
 // pixels sit inside their 3x3 range in most frames: the value is then 0.
 void RaiseThresholds(const std::vector<cv::Mat>& diffs, const std::vector<NearAnimal>& animals,
@@ -508,24 +504,6 @@ void RaiseThresholds(const std::vector<cv::Mat>& diffs, const std::vector<NearAn
 }
 
 }  // namespace
-
-void LearnNoiseFloor(const std::vector<const Image*>& frames, int first_threshold,
-                     double max_hole_fraction, Subtractor* s, int lanes) {
-  const int n = std::min<int>(static_cast<int>(frames.size()), 255);  // counted in bytes
-  lanes = std::max(1, lanes);
-  const Subtractor first = FirstLook(*s, first_threshold);
-  std::vector<cv::Mat> diffs(n);
-  std::vector<NearAnimal> animals(n);
-  RunLanes(lanes, [&](int l) {
-    Workspace ws;
-    PixelBox around;
-    Image raw;
-    for (int k = l; k < n; k += lanes)
-      DifferenceAwayFromAnimal(*frames[k], first, max_hole_fraction, &ws, &around, &raw, &diffs[k],
-                               &animals[k]);
-  });
-  RaiseThresholds(diffs, animals, lanes, s);
-}
 
 struct NoiseFloorLearner::State {
   Subtractor first;

@@ -180,17 +180,31 @@ double MotionRange(const std::vector<Offset>& offsets) {
 // Frames the noise floor is learnt on.
 constexpr int kNoiseFloorFrames = 16;
 
-// Fixed camera: the subtraction thresholds, from up to 16 of the sampled frames.
+// The threshold where the background is quiet: the learnt background's
+// base and the pan mosaic's (SilhouetteOptions::quiet_threshold).
+int QuietThreshold(const SilhouetteOptions& options) {
+  return options.quiet_threshold > 0 ? options.quiet_threshold : options.diff_threshold;
+}
+
+// Fixed camera: the subtractor of plan->background and, unless the noise
+// floor is off, the learner that will raise its thresholds.
+std::optional<internal::NoiseFloorLearner> StartSubtractor(const SilhouetteOptions& options,
+                                                           Plan* plan) {
+  plan->subtractor = internal::MakeSubtractor(plan->background, QuietThreshold(options));
+  if (options.quiet_threshold == 0) return std::nullopt;
+  return std::optional<internal::NoiseFloorLearner>(
+      std::in_place, plan->subtractor, options.diff_threshold, options.max_hole_fraction);
+}
+
+// Fixed camera, median background: the thresholds, learnt on up to 16 of the
+// sampled frames, evenly spread.
 void PrepareSubtractor(const std::vector<const Image*>& samples, const SilhouetteOptions& options,
                        Plan* plan) {
-  const int quiet = options.quiet_threshold > 0 ? options.quiet_threshold : options.diff_threshold;
-  plan->subtractor = internal::MakeSubtractor(plan->background, quiet);
-  if (options.quiet_threshold == 0) return;
-  std::vector<const Image*> some;
+  std::optional<internal::NoiseFloorLearner> learner = StartSubtractor(options, plan);
+  if (!learner) return;
   const size_t n = samples.size(), k = std::min<size_t>(n, kNoiseFloorFrames);
-  for (size_t i = 0; i < k; ++i) some.push_back(samples[i * n / k]);
-  internal::LearnNoiseFloor(some, options.diff_threshold, options.max_hole_fraction,
-                            &plan->subtractor, plan->lanes);
+  for (size_t i = 0; i < k; ++i) learner->Look(*samples[i * n / k]);
+  learner->Apply(&plan->subtractor, plan->lanes);
 }
 
 // Fixed camera with a background image. The noise floor is learnt on the
@@ -209,11 +223,7 @@ Status PrepareGivenBackground(FrameSource& src, const std::string& bg,
                            std::to_string(src.height()));
   plan->method = SilhouetteMethod::kBackground, plan->background_path = bg;
   plan->cache.whole_clip = false;
-  const int quiet = options.quiet_threshold > 0 ? options.quiet_threshold : options.diff_threshold;
-  plan->subtractor = internal::MakeSubtractor(plan->background, quiet);
-  std::optional<internal::NoiseFloorLearner> learner;
-  if (options.quiet_threshold != 0)
-    learner.emplace(plan->subtractor, options.diff_threshold, options.max_hole_fraction);
+  std::optional<internal::NoiseFloorLearner> learner = StartSubtractor(options, plan);
   Image frame;
   while (plan->cache.frames.size() < kNoiseFloorFrames) {
     KEYANIM_ASSIGN_OR_RETURN(bool got, src.Next(&frame));
@@ -254,9 +264,7 @@ Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptio
   // The mosaic is a median of many registered frames, cleaner than one
   // frame: the quiet threshold holds over it (measured on the pan clips, 16
   // instead of 20 raises the worst mean IoU from 0.86 to 0.88).
-  plan->subtractor = internal::MakeSubtractor(plan->mosaic.image, options.quiet_threshold > 0
-                                                                      ? options.quiet_threshold
-                                                                      : options.diff_threshold);
+  plan->subtractor = internal::MakeSubtractor(plan->mosaic.image, QuietThreshold(options));
   return Status::Ok();
 }
 
