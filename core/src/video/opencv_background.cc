@@ -2,24 +2,16 @@
 // k-means colour model (background_model.h).
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "background_model.h"
 #include "base/lanes.h"
+#include "opencv_image.h"
 #include "opencv_rank_select.h"
 
 namespace keyanim::internal {
-namespace {
-
-cv::Mat View(const Image& im) {
-  return cv::Mat(im.height, im.width, CV_MAKETYPE(CV_8U, im.channels),
-                 const_cast<uint8_t*>(im.data.data()));
-}
-
-}  // namespace
 
 Image MedianImage(const std::vector<const Image*>& frames) {
   const Image& first = *frames.front();

@@ -1,11 +1,11 @@
 // OpenCV adapter for core's Image: one of the few files that include OpenCV.
-#include <cstring>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/image.h"
+#include "opencv_image.h"
 
 namespace keyanim {
 
@@ -14,17 +14,12 @@ Result<Image> ReadImage(const std::string& path, int channels) {
   cv::Mat m = cv::imread(path, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
   if (m.empty()) return DataLoss(path + ": not a readable image");
   if (channels == 4) cv::cvtColor(m, m, cv::COLOR_BGR2BGRA);
-  Image im = Image::Zeros(m.cols, m.rows, m.channels());
-  for (int y = 0; y < m.rows; ++y)
-    std::memcpy(&im.data[static_cast<size_t>(y) * m.cols * m.channels()], m.ptr(y),
-                static_cast<size_t>(m.cols) * m.channels());
-  return im;
+  return internal::FromMat(m);
 }
 
 Status WriteImage(const std::string& path, const Image& image) {
   if (image.empty()) return InvalidArgument(path + ": refusing to write an empty image");
-  const int type = image.channels == 1 ? CV_8UC1 : image.channels == 3 ? CV_8UC3 : CV_8UC4;
-  cv::Mat m(image.height, image.width, type, const_cast<uint8_t*>(image.data.data()));
+  const cv::Mat m = internal::View(image);
   return WriteAtomically(path, [&](const std::string& tmp) -> Status {
     // imwrite picks the codec from the extension; the temp name keeps it.
     try {

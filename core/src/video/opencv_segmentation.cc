@@ -11,23 +11,14 @@
 #include "background_model.h"
 #include "base/lanes.h"
 #include "keyanim/video/segmentation.h"
+#include "opencv_image.h"
 #include "opencv_rank_select.h"
 
 namespace keyanim {
 namespace {
 
-// Views a core Image as a cv::Mat without copying.
-cv::Mat View(const Image& im) {
-  const int type = CV_MAKETYPE(CV_8U, im.channels);
-  return cv::Mat(im.height, im.width, type, const_cast<uint8_t*>(im.data.data()));
-}
-
-Image FromMat(const cv::Mat& m) {
-  Image im = Image::Zeros(m.cols, m.rows, m.channels());
-  const size_t row = static_cast<size_t>(m.cols) * m.channels();
-  for (int y = 0; y < m.rows; ++y) std::memcpy(&im.data[row * y], m.ptr(y), row);
-  return im;
-}
+using internal::FromMat;
+using internal::View;
 
 }  // namespace
 

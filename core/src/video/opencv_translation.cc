@@ -26,6 +26,7 @@
 
 #include "background_model.h"
 #include "keyanim/video/segmentation.h"
+#include "opencv_image.h"
 
 namespace keyanim {
 namespace {
@@ -137,8 +138,7 @@ struct TranslationTracker::State {
   bool has_previous = false;
 
   void Pyramid(const Image& im, std::array<Level, kLevels>* p) {
-    const cv::Mat view(im.height, im.width, CV_MAKETYPE(CV_8U, im.channels),
-                       const_cast<uint8_t*>(im.data.data()));
+    const cv::Mat view = View(im);
     if (im.channels == 1)
       grey = view;
     else
