@@ -51,7 +51,8 @@ struct Level {
 };
 
 void Gradients(Level* l) {
-  // Central differences: the Sobel smoothing is already in the blur.
+  // Central differences: the smoothing a Sobel adds is already in the
+  // pyramid's Gaussian.
   const int w = l->image.cols, h = l->image.rows;
   l->gx.create(h, w, CV_32F), l->gy.create(h, w, CV_32F);
   for (int y = 0; y < h; ++y) {
@@ -175,9 +176,11 @@ struct TranslationTracker::State {
         ErrorGradients(p, cur[l].image, dx * s, dy * s, &bx, &by, &scratch);
         sx.clear(), sy.clear();
         std::array<double, kTiles> ux{}, uy{};
+        std::array<bool, kTiles> voted{};
         for (int t = 0; t < kTiles; ++t) {
           const double a = p.hxx[t], b = p.hxy[t], c = p.hyy[t];
           if (a + c <= 1e-6) continue;  // a flat tile says nothing
+          voted[t] = true;
           // A small ridge keeps a tile with texture along one axis only (the
           // stripes of the ground) from dividing by ~0 along the other.
           const double lam = 1e-3 * (a + c), det = (a + lam) * (c + lam) - b * b;
@@ -189,10 +192,10 @@ struct TranslationTracker::State {
         const double mx = Median(&sx), my = Median(&sy);
         // Inverse compositional: the step warps the template, so it is undone on d.
         dx -= mx / s, dy -= my / s;
-        if (l == finest) {
+        if (l == finest) {  // the response: tiles within 0.5 frame px of the median
           agree = 0, voters = static_cast<int>(sx.size());
           for (int t = 0; t < kTiles; ++t)
-            agree += (p.hxx[t] + p.hyy[t] > 1e-6) && std::hypot(ux[t] - mx, uy[t] - my) < 0.5;
+            agree += voted[t] && std::hypot(ux[t] - mx, uy[t] - my) / s < 0.5;
         }
         if (std::hypot(mx, my) < kConverged) break;
       }
