@@ -67,17 +67,12 @@ class FailCommand : public plugin::Command {
   }
 };
 
-template <class C>
-std::unique_ptr<plugin::Command> Make() {
-  return std::make_unique<C>();
-}
-
 class ConsoleTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    Add("tsTime", &Make<TimeCommand>, &TimeCommand::MakeSyntax);
-    Add("tsEcho", &Make<EchoCommand>, &EchoCommand::MakeSyntax);
-    Add("tsFail", &Make<FailCommand>, &FailCommand::MakeSyntax);
+    Add("tsTime", &plugin::CreateCommand<TimeCommand>, &TimeCommand::MakeSyntax);
+    Add("tsEcho", &plugin::CreateCommand<EchoCommand>, &EchoCommand::MakeSyntax);
+    Add("tsFail", &plugin::CreateCommand<FailCommand>, &FailCommand::MakeSyntax);
     host_.SetMessageSink([this](plugin::MessageLevel level, const std::string& text) {
       console_.AddLine(level == plugin::MessageLevel::kWarning ? Kind::kWarning : Kind::kInfo,
                        text);

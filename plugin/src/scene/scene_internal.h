@@ -34,7 +34,7 @@ template <typename T>
 CommandEntry SceneEntry(const char* name, SyntaxCreator syntax) {
   CommandEntry e;
   e.name = name;
-  e.create = []() -> std::unique_ptr<Command> { return std::make_unique<T>(); };
+  e.create = &CreateCommand<T>;
   e.syntax = syntax;
   return e;
 }

@@ -15,11 +15,6 @@
 namespace keyanim::plugin {
 namespace {
 
-template <typename C>
-std::unique_ptr<Command> Create() {
-  return std::make_unique<C>();
-}
-
 // stepTime [-b/-by F]: adds F (default 1) to the scene time. Undo restores
 // the time it saw, not time - F, so that undo is exact in floating point.
 class StepTimeCommand : public Command {
@@ -114,13 +109,15 @@ class RegistryTest : public ::testing::Test {
  protected:
   RegistryTest() : host_(&registry_) {
     for (CommandEntry e :
-         {Entry("stepTime", &Create<StepTimeCommand>, &StepTimeCommand::MakeSyntax),
-          Entry("echo", &Create<EchoCommand>, &EchoCommand::MakeSyntax),
-          Entry("grp", &Create<NamedCommand<kGrp>>, &NamedCommand<kGrp>::MakeSyntax),
-          Entry("grp sub", &Create<NamedCommand<kGrpSub>>, &NamedCommand<kGrpSub>::MakeSyntax),
-          Entry("grp sub deep", &Create<NamedCommand<kGrpSubDeep>>,
+         {Entry("stepTime", &CreateCommand<StepTimeCommand>, &StepTimeCommand::MakeSyntax),
+          Entry("echo", &CreateCommand<EchoCommand>, &EchoCommand::MakeSyntax),
+          Entry("grp", &CreateCommand<NamedCommand<kGrp>>, &NamedCommand<kGrp>::MakeSyntax),
+          Entry("grp sub", &CreateCommand<NamedCommand<kGrpSub>>,
+                &NamedCommand<kGrpSub>::MakeSyntax),
+          Entry("grp sub deep", &CreateCommand<NamedCommand<kGrpSubDeep>>,
                 &NamedCommand<kGrpSubDeep>::MakeSyntax),
-          Entry("fail", &Create<FailingCommand>), Entry("stuck", &Create<StuckCommand>)}) {
+          Entry("fail", &CreateCommand<FailingCommand>),
+          Entry("stuck", &CreateCommand<StuckCommand>)}) {
       Status s = registry_.RegisterCommand(e);
       EXPECT_TRUE(s.ok()) << s.message();
     }
@@ -146,10 +143,10 @@ class RegistryTest : public ::testing::Test {
 };
 
 TEST_F(RegistryTest, RegistrationErrors) {
-  Status s = registry_.RegisterCommand(Entry("echo", &Create<EchoCommand>));
+  Status s = registry_.RegisterCommand(Entry("echo", &CreateCommand<EchoCommand>));
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(s.message(), "command 'echo' is already registered");
-  s = registry_.RegisterCommand(Entry("", &Create<EchoCommand>));
+  s = registry_.RegisterCommand(Entry("", &CreateCommand<EchoCommand>));
   EXPECT_EQ(s.message(), "cannot register a command without a name");
   s = registry_.RegisterCommand(Entry("nothing", nullptr));
   EXPECT_EQ(s.message(), "command 'nothing': no creator function");
@@ -164,8 +161,9 @@ TEST_F(RegistryTest, RegistrationErrors) {
 
 TEST_F(RegistryTest, DuplicateErrorNamesTheOwner) {
   ASSERT_TRUE(
-      registry_.RegisterCommand(Entry("owned", &Create<EchoCommand>, nullptr, "libA.so")).ok());
-  EXPECT_EQ(registry_.RegisterCommand(Entry("owned", &Create<EchoCommand>)).message(),
+      registry_.RegisterCommand(Entry("owned", &CreateCommand<EchoCommand>, nullptr, "libA.so"))
+          .ok());
+  EXPECT_EQ(registry_.RegisterCommand(Entry("owned", &CreateCommand<EchoCommand>)).message(),
             "command 'owned' is already registered by libA.so");
 }
 
@@ -282,13 +280,14 @@ TEST(Registry, DeregisterOwnerRemovesOnlyThatOwnersEntries) {
   Registry registry;
   // Entries without an owner take the current one (what the loader sets).
   registry.SetCurrentOwner("libA.so");
-  ASSERT_TRUE(registry.RegisterCommand(Entry("a1", &Create<EchoCommand>)).ok());
-  ASSERT_TRUE(registry.RegisterCommand(Entry("a2", &Create<EchoCommand>)).ok());
-  ASSERT_TRUE(registry.RegisterCommand(Entry("b2", &Create<EchoCommand>, nullptr, "libB.so")).ok());
+  ASSERT_TRUE(registry.RegisterCommand(Entry("a1", &CreateCommand<EchoCommand>)).ok());
+  ASSERT_TRUE(registry.RegisterCommand(Entry("a2", &CreateCommand<EchoCommand>)).ok());
+  ASSERT_TRUE(
+      registry.RegisterCommand(Entry("b2", &CreateCommand<EchoCommand>, nullptr, "libB.so")).ok());
   registry.SetCurrentOwner("libB.so");
-  ASSERT_TRUE(registry.RegisterCommand(Entry("b1", &Create<EchoCommand>)).ok());
+  ASSERT_TRUE(registry.RegisterCommand(Entry("b1", &CreateCommand<EchoCommand>)).ok());
   registry.SetCurrentOwner("");
-  ASSERT_TRUE(registry.RegisterCommand(Entry("host", &Create<EchoCommand>)).ok());
+  ASSERT_TRUE(registry.RegisterCommand(Entry("host", &CreateCommand<EchoCommand>)).ok());
   EXPECT_EQ(registry.FindCommand("a1")->owner, "libA.so");
   EXPECT_EQ(registry.FindCommand("b2")->owner, "libB.so");  // an explicit owner wins
   EXPECT_EQ(registry.FindCommand("host")->owner, "");

@@ -18,11 +18,6 @@
 namespace keyanim::plugin {
 namespace {
 
-template <typename C>
-std::unique_ptr<Command> Create() {
-  return std::make_unique<C>();
-}
-
 // setTime FRAME: undoable, no result (so it adds no message).
 class SetTimeCommand : public Command {
  public:
@@ -69,8 +64,9 @@ class EchoCommand : public Command {
 class RunScriptTest : public ::testing::Test {
  protected:
   RunScriptTest() : host_(&registry_) {
-    CommandEntry set{"setTime", &Create<SetTimeCommand>, &SetTimeCommand::MakeSyntax, "", false};
-    CommandEntry echo{"echo", &Create<EchoCommand>, &EchoCommand::MakeSyntax, "", false};
+    CommandEntry set{"setTime", &CreateCommand<SetTimeCommand>, &SetTimeCommand::MakeSyntax, "",
+                     false};
+    CommandEntry echo{"echo", &CreateCommand<EchoCommand>, &EchoCommand::MakeSyntax, "", false};
     EXPECT_TRUE(registry_.RegisterCommand(set).ok());
     EXPECT_TRUE(registry_.RegisterCommand(echo).ok());
     dir_ = ::keyanim::testing::TempDir("scripts");

@@ -100,11 +100,11 @@ class ReportCommand : public Command {
 }  // namespace
 
 Status RegisterCyclesCommands(Registry& registry) {
+  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "cycles", &CreateCommand<CyclesCommand>,
+                                              &CyclesCommand::MakeSyntax));
   KEYANIM_RETURN_IF_ERROR(
-      RegisterFileCommand(registry, "cycles", &Create<CyclesCommand>, &CyclesCommand::MakeSyntax));
-  KEYANIM_RETURN_IF_ERROR(
-      RegisterFileCommand(registry, "loop", &Create<LoopCommand>, &LoopCommand::MakeSyntax));
-  return RegisterFileCommand(registry, "report", &Create<ReportCommand>,
+      RegisterFileCommand(registry, "loop", &CreateCommand<LoopCommand>, &LoopCommand::MakeSyntax));
+  return RegisterFileCommand(registry, "report", &CreateCommand<ReportCommand>,
                              &ReportCommand::MakeSyntax);
 }
 

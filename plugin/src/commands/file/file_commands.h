@@ -31,11 +31,6 @@ Status RegisterCyclesCommands(Registry& registry);   // cycles, loop, report
 Status RegisterViewerCommands(Registry& registry);   // render (view: viewer helper)
 Status RegisterViewCommand(Registry& registry);      // view (view_command.cc; needs the viewer)
 
-template <class C>
-std::unique_ptr<Command> Create() {
-  return std::make_unique<C>();
-}
-
 // A file command: not undoable (it changes files, not the scene).
 Status RegisterFileCommand(Registry& registry, const std::string& name, CommandCreator create,
                            SyntaxCreator syntax);

@@ -88,9 +88,10 @@ class KeysCommand : public Command {
 }  // namespace
 
 Status RegisterModelCommands(Registry& registry) {
-  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "analyze", &Create<AnalyzeCommand>,
+  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "analyze", &CreateCommand<AnalyzeCommand>,
                                               &AnalyzeCommand::MakeSyntax));
-  return RegisterFileCommand(registry, "keys", &Create<KeysCommand>, &KeysCommand::MakeSyntax);
+  return RegisterFileCommand(registry, "keys", &CreateCommand<KeysCommand>,
+                             &KeysCommand::MakeSyntax);
 }
 
 }  // namespace keyanim::plugin::file

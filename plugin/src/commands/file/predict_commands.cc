@@ -178,13 +178,14 @@ class StudyCommand : public Command {
 }  // namespace
 
 Status RegisterPredictCommands(Registry& registry) {
-  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "predict", &Create<PredictCommand>,
+  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "predict", &CreateCommand<PredictCommand>,
                                               &PredictCommand::MakeSyntax));
-  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "evaluate", &Create<EvaluateCommand>,
+  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "evaluate", &CreateCommand<EvaluateCommand>,
                                               &EvaluateCommand::MakeSyntax));
   KEYANIM_RETURN_IF_ERROR(
-      RegisterFileCommand(registry, "run", &Create<RunCommand>, &RunCommand::MakeSyntax));
-  return RegisterFileCommand(registry, "study", &Create<StudyCommand>, &StudyCommand::MakeSyntax);
+      RegisterFileCommand(registry, "run", &CreateCommand<RunCommand>, &RunCommand::MakeSyntax));
+  return RegisterFileCommand(registry, "study", &CreateCommand<StudyCommand>,
+                             &StudyCommand::MakeSyntax);
 }
 
 }  // namespace keyanim::plugin::file

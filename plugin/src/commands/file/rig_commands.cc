@@ -62,9 +62,9 @@ class RigExportCommand : public Command {
 }  // namespace
 
 Status RegisterRigCommands(Registry& registry) {
-  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "rig info", &Create<RigInfoCommand>,
+  KEYANIM_RETURN_IF_ERROR(RegisterFileCommand(registry, "rig info", &CreateCommand<RigInfoCommand>,
                                               &RigInfoCommand::MakeSyntax));
-  return RegisterFileCommand(registry, "rig export", &Create<RigExportCommand>,
+  return RegisterFileCommand(registry, "rig export", &CreateCommand<RigExportCommand>,
                              &RigExportCommand::MakeSyntax);
 }
 

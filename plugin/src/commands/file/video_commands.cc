@@ -61,7 +61,7 @@ class SilhouettesCommand : public Command {
 }  // namespace
 
 Status RegisterVideoCommands(Registry& registry) {
-  return RegisterFileCommand(registry, "silhouettes", &Create<SilhouettesCommand>,
+  return RegisterFileCommand(registry, "silhouettes", &CreateCommand<SilhouettesCommand>,
                              &SilhouettesCommand::MakeSyntax);
 }
 

@@ -76,7 +76,8 @@ class ViewCommand : public Command {
 }  // namespace
 
 Status RegisterViewCommand(Registry& registry) {
-  return RegisterFileCommand(registry, "view", &Create<ViewCommand>, &ViewCommand::MakeSyntax);
+  return RegisterFileCommand(registry, "view", &CreateCommand<ViewCommand>,
+                             &ViewCommand::MakeSyntax);
 }
 
 }  // namespace keyanim::plugin::file

@@ -50,7 +50,7 @@ class RenderCommand : public Command {
 }  // namespace
 
 Status RegisterViewerCommands(Registry& registry) {
-  return RegisterFileCommand(registry, "render", &Create<RenderCommand>,
+  return RegisterFileCommand(registry, "render", &CreateCommand<RenderCommand>,
                              &RenderCommand::MakeSyntax);
 }
 

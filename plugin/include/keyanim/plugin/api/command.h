@@ -45,4 +45,11 @@ class Command {
 using CommandCreator = std::unique_ptr<Command> (*)();
 using SyntaxCreator = Syntax (*)();
 
+// The CommandCreator of a default-constructible command type C:
+// `entry.create = &CreateCommand<MyCommand>;`.
+template <class C>
+std::unique_ptr<Command> CreateCommand() {
+  return std::make_unique<C>();
+}
+
 }  // namespace keyanim::plugin
