@@ -75,23 +75,12 @@ class ParseArgumentsTest : public ::testing::Test {
         .AddFlag("v", "verbose", ArgType::kBool, "talk")
         .AddFlag("k", "keys", ArgType::kIntList, "key frames", "2,4")
         .AddFlag("n", "names", ArgType::kStringList, "joint names");
-    FlagSpec mode;
-    mode.short_name = "m";
-    mode.long_name = "mode";
-    mode.type = ArgType::kString;
-    mode.default_value = "fast";
-    mode.choices = {"fast", "exact"};
-    syntax_.AddFlag(mode);
-    FlagSpec tag;
-    tag.short_name = "t";
-    tag.long_name = "tag";
-    tag.type = ArgType::kString;
+    syntax_.AddFlag(MakeFlag("m", "mode", ArgType::kString, "", "fast", {"fast", "exact"}));
+    FlagSpec tag = MakeFlag("t", "tag", ArgType::kString, "");
     tag.multi_use = true;
     syntax_.AddFlag(tag);
-    FlagSpec frame = tag;
-    frame.short_name = "f";
-    frame.long_name = "frame";
-    frame.type = ArgType::kInt;
+    FlagSpec frame = MakeFlag("f", "frame", ArgType::kInt, "");
+    frame.multi_use = true;
     syntax_.AddFlag(frame);
     syntax_.AddArg("model", ArgType::kString, "the model");
     syntax_.AddArg("extra", ArgType::kString, "anything", /*required=*/false);
@@ -257,10 +246,7 @@ TEST_F(ParseArgumentsTest, ChoicesAcceptEveryListedValue) {
 
 TEST(ParseArguments, MissingRequiredFlagNamesIt) {
   Syntax syntax;
-  FlagSpec out;
-  out.short_name = "o";
-  out.long_name = "out";
-  out.type = ArgType::kString;
+  FlagSpec out = MakeFlag("o", "out", ArgType::kString, "");
   out.required = true;
   syntax.AddFlag(out);
   Result<ArgDatabase> db = ParseArguments("kaExport", syntax, {"-v"});
