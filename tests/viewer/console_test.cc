@@ -9,6 +9,7 @@
 
 #include "keyanim/plugin/api/registry.h"
 #include "keyanim/viewer/viewer_host.h"
+#include "move_time_command.h"
 #include "test_data.h"
 
 namespace keyanim::viewer {
@@ -21,7 +22,7 @@ using plugin::Syntax;
 using Kind = ConsoleLine::Kind;
 
 // tsTime -t F: sets the host's time, undoable (the shape of kaCurrentTime).
-class TimeCommand : public plugin::Command {
+class TimeCommand : public testing::MoveTimeCommand {
  public:
   static Syntax MakeSyntax() {
     Syntax s;
@@ -29,22 +30,8 @@ class TimeCommand : public plugin::Command {
     return s;
   }
   Status DoIt(const ArgDatabase& args, Host& host) override {
-    before_ = host.CurrentTime();
-    after_ = args.GetDouble("time");
-    return RedoIt(host);
+    return MoveTo(host, args.GetDouble("time"));
   }
-  Status RedoIt(Host& host) override {
-    host.SetCurrentTime(after_);
-    return Status::Ok();
-  }
-  Status UndoIt(Host& host) override {
-    host.SetCurrentTime(before_);
-    return Status::Ok();
-  }
-  bool IsUndoable() const override { return true; }
-
- private:
-  double before_ = 0, after_ = 0;
 };
 
 // tsEcho: not undoable; a two-line result and a warning through the host.

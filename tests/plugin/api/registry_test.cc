@@ -11,13 +11,14 @@
 #include <vector>
 
 #include "keyanim/plugin/api/host.h"
+#include "move_time_command.h"
 
 namespace keyanim::plugin {
 namespace {
 
 // stepTime [-b/-by F]: adds F (default 1) to the scene time. Undo restores
 // the time it saw, not time - F, so that undo is exact in floating point.
-class StepTimeCommand : public Command {
+class StepTimeCommand : public testing::MoveTimeCommand {
  public:
   static Syntax MakeSyntax() {
     Syntax s;
@@ -26,22 +27,8 @@ class StepTimeCommand : public Command {
     return s;
   }
   Status DoIt(const ArgDatabase& args, Host& host) override {
-    previous_ = host.CurrentTime();
-    next_ = previous_ + args.GetDouble("by");
-    return RedoIt(host);
+    return MoveTo(host, host.CurrentTime() + args.GetDouble("by"));
   }
-  Status RedoIt(Host& host) override {
-    host.SetCurrentTime(next_);
-    return Status::Ok();
-  }
-  Status UndoIt(Host& host) override {
-    host.SetCurrentTime(previous_);
-    return Status::Ok();
-  }
-  bool IsUndoable() const override { return true; }
-
- private:
-  double previous_ = 0, next_ = 0;
 };
 
 // echo WORDS...: returns its words; changes nothing, so it is not undoable.

@@ -13,13 +13,14 @@
 
 #include "keyanim/plugin/api/host.h"
 #include "keyanim/plugin/api/registry.h"
+#include "move_time_command.h"
 #include "test_data.h"
 
 namespace keyanim::plugin {
 namespace {
 
 // setTime FRAME: undoable, no result (so it adds no message).
-class SetTimeCommand : public Command {
+class SetTimeCommand : public testing::MoveTimeCommand {
  public:
   static Syntax MakeSyntax() {
     Syntax s;
@@ -27,22 +28,8 @@ class SetTimeCommand : public Command {
     return s;
   }
   Status DoIt(const ArgDatabase& args, Host& host) override {
-    previous_ = host.CurrentTime();
-    next_ = std::stod(args.Arg(0));
-    return RedoIt(host);
+    return MoveTo(host, std::stod(args.Arg(0)));
   }
-  Status RedoIt(Host& host) override {
-    host.SetCurrentTime(next_);
-    return Status::Ok();
-  }
-  Status UndoIt(Host& host) override {
-    host.SetCurrentTime(previous_);
-    return Status::Ok();
-  }
-  bool IsUndoable() const override { return true; }
-
- private:
-  double previous_ = 0, next_ = 0;
 };
 
 // echo WORDS...: its words, space-joined, as one result line ending in '\n'.
