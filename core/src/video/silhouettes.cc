@@ -90,7 +90,9 @@ struct Plan {
   std::vector<Offset> offsets;  // per frame, pan only
   FrameCache cache;
   int lanes = 1;  // threads segmenting frames
-  // The background image, read while the video opens (ReadBackgroundAhead).
+  // The fixed-camera background image to use (BackgroundFor; "" if none),
+  // read while the video opens (ReadBackgroundAhead).
+  std::string background_file;
   std::future<Result<Image>> background_read;
   // Where the first frames' animals are, known before pass 2 (fixed camera:
   // the noise floor's first looks). Cleaning hints; exact whatever they say.
@@ -239,13 +241,13 @@ Status PrepareGivenBackground(FrameSource& src, const std::string& bg,
 }
 
 // Decides the method and runs the first pass where the method needs one.
-Status Prepare(FrameSource& src, const std::string& input, const SilhouetteOptions& options,
-               Plan* plan, const ProgressFn& progress) {
+Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
+               const ProgressFn& progress) {
   plan->cache.budget = options.frame_cache_bytes;
   SilhouetteMethod m = options.method;
   if (m == SilhouetteMethod::kColor) return (plan->method = m, Status::Ok());
-  const std::string bg = BackgroundFor(input, options);
-  if (!bg.empty()) return PrepareGivenBackground(src, bg, options, plan);
+  if (!plan->background_file.empty())
+    return PrepareGivenBackground(src, plan->background_file, options, plan);
   const bool track = m != SilhouetteMethod::kBackground;
   FrameSampler sampler(options.background_samples);
   KEYANIM_RETURN_IF_ERROR(Scan(src, track, plan, &sampler, progress, 0.4));
@@ -494,7 +496,8 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
                                        const ProgressFn& progress) {
   KEYANIM_RETURN_IF_ERROR(options.Validate());
   Plan plan;
-  plan.background_read = ReadBackgroundAhead(BackgroundFor(input, options));
+  plan.background_file = BackgroundFor(input, options);
+  plan.background_read = ReadBackgroundAhead(plan.background_file);
   KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> opened, FrameSource::Open(input));
   // Every pass decodes ahead on a thread of its own while the lanes segment:
   // two batches in flight keep it decoding while a batch is segmented, and
@@ -504,7 +507,7 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   prefetch.Start();  // the first frames decode while Prepare reads the background
   FrameSource* src = &prefetch;
   plan.lanes = internal::LaneCount(options.num_threads);
-  KEYANIM_RETURN_IF_ERROR(Prepare(*src, input, options, &plan, progress));
+  KEYANIM_RETURN_IF_ERROR(Prepare(*src, options, &plan, progress));
   Silhouettes s;
   s.source = input, s.method = plan.method, s.background = plan.background_path;
   s.width = options.width, s.height = options.height, s.blur_sigma = options.blur_sigma;
