@@ -8,48 +8,52 @@ namespace keyanim::plugin {
 
 // ---------------------------------------------------------------- registry
 
-Status Registry::RegisterCommand(CommandEntry entry) {
-  if (entry.name.empty()) return InvalidArgument("cannot register a command without a name");
-  if (entry.create == nullptr) {
-    return InvalidArgument("command '" + entry.name + "': no creator function");
-  }
-  if (entry.owner.empty()) entry.owner = current_owner_;
-  auto it = commands_.find(entry.name);
-  if (it != commands_.end()) {
-    return InvalidArgument("command '" + entry.name + "' is already registered" +
+namespace {
+
+// Registration and removal of commands and node types: the same rules, with
+// `kind` ("command", "node type") in the messages. An entry without an
+// owner takes the library being loaded.
+template <class Entry>
+Status AddEntry(std::map<std::string, Entry>* table, const char* kind, const std::string& name,
+                const std::string& current_owner, Entry entry) {
+  if (name.empty())
+    return InvalidArgument(std::string("cannot register a ") + kind + " without a name");
+  if (entry.create == nullptr)
+    return InvalidArgument(std::string(kind) + " '" + name + "': no creator function");
+  if (entry.owner.empty()) entry.owner = current_owner;
+  auto it = table->find(name);
+  if (it != table->end())
+    return InvalidArgument(std::string(kind) + " '" + name + "' is already registered" +
                            (it->second.owner.empty() ? "" : " by " + it->second.owner));
-  }
-  std::string name = entry.name;
-  commands_.emplace(std::move(name), std::move(entry));
+  table->emplace(name, std::move(entry));
   return Status::Ok();
+}
+
+template <class Entry>
+Status RemoveEntry(std::map<std::string, Entry>* table, const char* kind, const std::string& name) {
+  if (table->erase(name) == 0)
+    return NotFound(std::string("no ") + kind + " '" + name + "' is registered");
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status Registry::RegisterCommand(CommandEntry entry) {
+  const std::string name = entry.name;
+  return AddEntry(&commands_, "command", name, current_owner_, std::move(entry));
 }
 
 Status Registry::DeregisterCommand(const std::string& name) {
-  if (commands_.erase(name) == 0) return NotFound("no command '" + name + "' is registered");
-  return Status::Ok();
+  return RemoveEntry(&commands_, "command", name);
 }
 
 Status Registry::RegisterNode(NodeEntry entry) {
-  if (entry.type_name.empty()) return InvalidArgument("cannot register a node type without a name");
-  if (entry.create == nullptr) {
-    return InvalidArgument("node type '" + entry.type_name + "': no creator function");
-  }
-  if (entry.owner.empty()) entry.owner = current_owner_;
-  auto it = nodes_.find(entry.type_name);
-  if (it != nodes_.end()) {
-    return InvalidArgument("node type '" + entry.type_name + "' is already registered" +
-                           (it->second.owner.empty() ? "" : " by " + it->second.owner));
-  }
-  std::string name = entry.type_name;
-  nodes_.emplace(std::move(name), std::move(entry));
-  return Status::Ok();
+  const std::string name = entry.type_name;
+  return AddEntry(&nodes_, "node type", name, current_owner_, std::move(entry));
 }
 
 Status Registry::DeregisterNode(const std::string& type_name) {
-  if (nodes_.erase(type_name) == 0) {
-    return NotFound("no node type '" + type_name + "' is registered");
-  }
-  return Status::Ok();
+  return RemoveEntry(&nodes_, "node type", type_name);
 }
 
 void Registry::DeregisterOwner(const std::string& owner) {
