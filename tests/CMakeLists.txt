@@ -10,8 +10,10 @@ file(MAKE_DIRECTORY ${KEYANIM_TEST_TMP_DIR})
 
 # What a test folder links: the module it tests and what that module stands
 # on, never a layer above it, so a core test cannot lean on the plugin.
-#   core/...        keyanim_core (+ OpenCV and core/src: white-box tests of
+#   core/...        keyanim_video_impl: core with its video pipeline linked
+#                   in, not loaded (+ OpenCV and core/src: white-box tests of
 #                   the private video building blocks and their adapters)
+#   core/video_module  keyanim_core: the loader of the video module
 #   exporter/...    keyanim_exporter (+ Assimp, to read written files back)
 #   integration     core algorithms on real rigs and on `keyanim run`'s
 #                   output: keyanim_exporter reads the rigs
@@ -27,8 +29,10 @@ file(MAKE_DIRECTORY ${KEYANIM_TEST_TMP_DIR})
 # creates) is skipped by `if(TARGET ...)` in keyanim_link_test_module.
 function(keyanim_link_test_module target rel)
   set(core_libs keyanim_core nlohmann_json::nlohmann_json)
-  if(rel MATCHES "^core(/|$)")
-    set(libs ${core_libs} ${OpenCV_LIBS})
+  if(rel MATCHES "^core/video_module(/|$)")
+    set(libs ${core_libs})
+  elseif(rel MATCHES "^core(/|$)")
+    set(libs keyanim_video_impl nlohmann_json::nlohmann_json ${OpenCV_LIBS})
   elseif(rel MATCHES "^exporter(/|$)")
     set(libs keyanim_exporter ${core_libs} assimp::assimp)
   elseif(rel MATCHES "^integration(/|$)")
@@ -92,6 +96,10 @@ foreach(d ${_test_dirs})
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
   endif()
   keyanim_link_test_module(${target} ${rel})
+  if(rel STREQUAL "core/video_module")
+    target_compile_definitions(${target} PRIVATE
+      KEYANIM_VIDEO_MODULE_BUILD_PATH="$<TARGET_FILE:keyanim_video>")
+  endif()
   target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock keyanim_warnings)
   target_compile_definitions(${target} PRIVATE
     KEYANIM_TEST_DATA_DIR="${KEYANIM_DATA_DIR}"

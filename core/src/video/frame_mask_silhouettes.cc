@@ -8,7 +8,7 @@
 #include "crop_size.h"
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/mask_import.h"
-#include "keyanim/video/saliency_model.h"
+#include "video/saliency_model.h"
 #include "keyanim/video/segmentation.h"
 #include "saliency_cache.h"
 #include "segmenters.h"

@@ -70,12 +70,6 @@ Result<Image> ReadPaletteIndices(const std::string& path) {
 
 }  // namespace
 
-std::string MaskFileName(const std::string& dir, int index) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%04d.png", index);
-  return (fs::path(dir) / name).string();
-}
-
 Result<Image> ReadMask(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return NotFound(path + ": no such mask file");

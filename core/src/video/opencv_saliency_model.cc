@@ -6,7 +6,7 @@
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "keyanim/video/saliency_model.h"
+#include "saliency_model.h"
 #include "opencv_image.h"
 
 namespace keyanim {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "animal_tracker.h"
-#include "keyanim/video/saliency_model.h"
+#include "video/saliency_model.h"
 #include "saliency_cache.h"
 
 namespace keyanim::internal {

@@ -1,7 +1,7 @@
 // The learned model's failure modes give one line naming the file and the
 // setup command; with the model installed (scripts/setup_learned.sh) its map
 // has the contract's shape and range.
-#include "keyanim/video/saliency_model.h"
+#include "video/saliency_model.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "keyanim/video/mask_import.h"
-#include "keyanim/video/saliency_model.h"
+#include "video/saliency_model.h"
 #include "keyanim/video/segmentation.h"
 #include "keyanim/video/silhouettes.h"
 #include "test_data.h"

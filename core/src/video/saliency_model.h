@@ -1,6 +1,7 @@
-// The learned salient-object model (ISNet, DIS; Qin et al. 2022) run through
-// OpenCV DNN. The model is optional and AGPL-3.0: scripts/setup_learned.sh
-// fetches it into the user's cache; keyanim never ships it.
+// Private to the video module: the learned salient-object model (ISNet, DIS;
+// Qin et al. 2022) run through OpenCV DNN. The model is optional and
+// AGPL-3.0: scripts/setup_learned.sh fetches it into the user's cache;
+// keyanim never ships it.
 #pragma once
 
 #include <memory>
