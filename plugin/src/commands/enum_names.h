@@ -23,30 +23,41 @@ namespace keyanim::plugin::commands {
 template <class E>
 using NameTable = std::vector<std::pair<E, std::string>>;
 
-// EnumNames<E>::Get() = the (value, name) pairs given.
+// EnumNames<E>::Get() = the (value, name) pairs given: for the enums that
+// have no name function of their own.
 #define KEYANIM_ENUM_NAMES(E, ...)                      \
   template <>                                           \
   struct EnumNames<E> {                                 \
     static NameTable<E> Get() { return {__VA_ARGS__}; } \
   }
 
-KEYANIM_ENUM_NAMES(KeyModelVariant, {KeyModelVariant::kLinear, "linear"},
-                   {KeyModelVariant::kAffine, "affine"});
+// EnumNames<E>::Get() = each value given with the name its own module gives
+// it (NAME_FN), so that a spelling lives in one place.
+#define KEYANIM_ENUM_NAMES_FROM(E, NAME_FN, ...)                               \
+  template <>                                                                  \
+  struct EnumNames<E> {                                                        \
+    static NameTable<E> Get() {                                                \
+      NameTable<E> table;                                                      \
+      for (E value : {__VA_ARGS__}) table.emplace_back(value, NAME_FN(value)); \
+      return table;                                                            \
+    }                                                                          \
+  }
+
+KEYANIM_ENUM_NAMES_FROM(KeyModelVariant, KeyModelVariantName, KeyModelVariant::kLinear,
+                        KeyModelVariant::kAffine);
 KEYANIM_ENUM_NAMES(app::WeightSource, {app::WeightSource::kKeyModel, "key-model"},
                    {app::WeightSource::kRbf, "rbf"}, {app::WeightSource::kPhase, "phase"});
-KEYANIM_ENUM_NAMES(BlendSpace, {BlendSpace::kEuler, "euler"},
-                   {BlendSpace::kQuaternion, "quaternion"}, {BlendSpace::kLogMap, "logmap"});
-KEYANIM_ENUM_NAMES(KeyCriterion, {KeyCriterion::kCondition, "condition"},
-                   {KeyCriterion::kSpline, "spline"}, {KeyCriterion::kCluster, "cluster"},
-                   {KeyCriterion::kOptimal, "optimal"});
-KEYANIM_ENUM_NAMES(SilhouetteMethod, {SilhouetteMethod::kAuto, "auto"},
-                   {SilhouetteMethod::kColor, "color"},
-                   {SilhouetteMethod::kBackground, "background"}, {SilhouetteMethod::kPan, "pan"},
-                   {SilhouetteMethod::kLearned, "learned"}, {SilhouetteMethod::kGrabCut, "grabcut"},
-                   {SilhouetteMethod::kMasks, "masks"});
-KEYANIM_ENUM_NAMES(SilhouetteGeometry, {SilhouetteGeometry::kSkinnedMesh, "skinned"},
-                   {SilhouetteGeometry::kPieces, "pieces"},
-                   {SilhouetteGeometry::kEllipsoids, "ellipsoids"});
+KEYANIM_ENUM_NAMES_FROM(BlendSpace, BlendSpaceName, BlendSpace::kEuler, BlendSpace::kQuaternion,
+                        BlendSpace::kLogMap);
+KEYANIM_ENUM_NAMES_FROM(KeyCriterion, KeyCriterionName, KeyCriterion::kCondition,
+                        KeyCriterion::kSpline, KeyCriterion::kCluster, KeyCriterion::kOptimal);
+KEYANIM_ENUM_NAMES_FROM(SilhouetteMethod, MethodName, SilhouetteMethod::kAuto,
+                        SilhouetteMethod::kColor, SilhouetteMethod::kBackground,
+                        SilhouetteMethod::kPan, SilhouetteMethod::kLearned,
+                        SilhouetteMethod::kGrabCut, SilhouetteMethod::kMasks);
+KEYANIM_ENUM_NAMES_FROM(SilhouetteGeometry, SilhouetteGeometryName,
+                        SilhouetteGeometry::kSkinnedMesh, SilhouetteGeometry::kPieces,
+                        SilhouetteGeometry::kEllipsoids);
 KEYANIM_ENUM_NAMES(BvhRotationOrder, {BvhRotationOrder::kZXY, "zxy"},
                    {BvhRotationOrder::kZYX, "zyx"});
 KEYANIM_ENUM_NAMES(app::Proxies, {app::Proxies::kPieces, "pieces"},
@@ -57,5 +68,6 @@ KEYANIM_ENUM_NAMES(app::StudySource, {app::StudySource::kExact, "exact"},
                    {app::StudySource::kOwn, "own"});
 
 #undef KEYANIM_ENUM_NAMES
+#undef KEYANIM_ENUM_NAMES_FROM
 
 }  // namespace keyanim::plugin::commands
