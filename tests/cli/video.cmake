@@ -44,3 +44,22 @@ set_tests_properties(cli_silhouettes_empty_folder PROPERTIES
 add_test(NAME cli_silhouettes_bad_size
   COMMAND ${KEYANIM_EXE} silhouettes ${_sil_clip}/clip.mp4 --out ${_sil_tmp}/bad --size 96by48)
 set_tests_properties(cli_silhouettes_bad_size PROPERTIES PASS_REGULAR_EXPRESSION "--size '96by48'")
+
+# Method auto on a Muybridge-style plate sequence with no background image:
+# the horse stays in place before the white backdrop, so the median of the
+# frames holds it; auto says so and runs GrabCut from the box it finds by the
+# horse's contrast with the frame's border. 0.85 is the issue's floor for
+# such clips (the median gave 0.19).
+add_test(NAME cli_silhouettes_auto_plate_without_background
+  COMMAND sh -c "rm -rf ${_sil_tmp}/noplate && mkdir -p ${_sil_tmp}/noplate && cp ${_sil_clip}/clip.mp4 ${_sil_tmp}/noplate/ && ${KEYANIM_EXE} silhouettes ${_sil_tmp}/noplate/clip.mp4 --out ${_sil_tmp}/noplate/out --truth ${_sil_clip}/masks")
+set_tests_properties(cli_silhouettes_auto_plate_without_background PROPERTIES
+  PASS_REGULAR_EXPRESSION "auto picked grabcut: fixed camera, no background image, and the animal stays in place before the border's colours \\([0-9]+% [^\n]*: grabcut from its box [0-9]+,[0-9]+,[0-9]+,[0-9]+ on frame 0\n.*mean IoU 0\\.(8[5-9]|9[0-9])[0-9]* over 12 frames")
+
+# The same on a shared fixed-camera clip (a deer running on a treadmill)
+# without its background.png.
+set(_sil_deer ${KEYANIM_DATA_DIR}/clips/deer_run_static)
+add_test(NAME cli_silhouettes_auto_treadmill_without_background
+  COMMAND sh -c "test -f ${_sil_deer}/clip.mp4 || { echo 'no shared data at ${_sil_deer}: skipped'; exit 77; }; rm -rf ${_sil_tmp}/nodeer && mkdir -p ${_sil_tmp}/nodeer && cp ${_sil_deer}/clip.mp4 ${_sil_tmp}/nodeer/ && ${KEYANIM_EXE} silhouettes ${_sil_tmp}/nodeer/clip.mp4 --out ${_sil_tmp}/nodeer/out --truth ${_sil_deer}/masks")
+set_tests_properties(cli_silhouettes_auto_treadmill_without_background PROPERTIES
+  SKIP_RETURN_CODE 77
+  PASS_REGULAR_EXPRESSION "auto picked grabcut: fixed camera, no background image, and the animal stays in place.*mean IoU 0\\.(8[5-9]|9[0-9])[0-9]* over 86 frames")

@@ -79,6 +79,7 @@ void Summarize(const SilhouettesOptions& c, SilhouettesResult* r) {
                         {"height", s.height},
                         {"crop", {s.crop_width, s.crop_height}},
                         {"background", s.background}};
+    if (!s.method_reason.empty()) j["method_reason"] = s.method_reason;
     if (!iou.empty()) j["iou"] = {{"per_frame", iou}, {"mean", mean}};
     std::vector<double> confidence;
     for (const SilhouetteFrame& f : s.frames) confidence.push_back(f.confidence);
@@ -89,13 +90,15 @@ void Summarize(const SilhouettesOptions& c, SilhouettesResult* r) {
   r->messages.Info(Sprintf("silhouettes: %d frames, method %s, %dx%d (crop %.1fx%.1f px) -> %s",
                            s.size(), MethodName(s.method).c_str(), s.width, s.height, s.crop_width,
                            s.crop_height, c.out.c_str()));
+  if (!s.method_reason.empty())
+    r->messages.Info("silhouettes: auto picked " + MethodName(s.method) + ": " + s.method_reason);
   int low = 0, first_low = -1;
   for (int i = 0; i < s.size(); ++i)
     if (s.frames[i].confidence < kLowConfidence) first_low = first_low < 0 ? i : first_low, ++low;
   if (low > 0)
-    r->messages.Info(Sprintf(
-        "silhouettes: warning: low confidence on %d frames (first %d): check the masks", low,
-        first_low));
+    r->messages.Info(
+        Sprintf("silhouettes: warning: low confidence on %d frames (first %d): check the masks",
+                low, first_low));
   if (iou.empty()) return;
   std::string lines;
   for (size_t i = 0; i < iou.size(); ++i) lines += Sprintf("frame %04zu IoU %.4f\n", i, iou[i]);

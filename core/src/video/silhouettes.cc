@@ -15,6 +15,7 @@
 #include "base/lanes.h"
 #include "crop_size.h"
 #include "frame_mask_silhouettes.h"
+#include "in_place_animal.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/segmentation.h"
@@ -73,6 +74,10 @@ struct Plan {
   // read while the video opens (ReadBackgroundAhead).
   std::string background_file;
   std::future<Result<Image>> background_read;
+  // Method auto: why it picked the method; and, for an animal that stays in
+  // place, the box the tracked GrabCut path starts from (in_place_animal.h).
+  std::string reason;
+  SilhouettePrompt in_place_box;
 };
 
 // Decides the method and runs the first pass where the method needs one.
@@ -85,6 +90,9 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
     return Status::Ok();
   }
   if (!plan->background_file.empty()) {
+    if (m == SilhouetteMethod::kAuto)
+      plan->reason = "a background image (" + BaseName(plan->background_file) +
+                     ") for the fixed camera: subtraction";
     KEYANIM_ASSIGN_OR_RETURN(Image background, plan->background_read.valid()
                                                    ? plan->background_read.get()
                                                    : ReadImage(plan->background_file, 3));
@@ -98,9 +106,20 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
   std::vector<internal::Offset> offsets;
   KEYANIM_RETURN_IF_ERROR(
       internal::ScanClip(src, track, &sampler, &plan->cache, &offsets, progress, 0.4));
-  if (m == SilhouetteMethod::kAuto)
-    m = internal::MotionRange(offsets) > options.pan_min_motion_px ? SilhouetteMethod::kPan
-                                                                   : SilhouetteMethod::kBackground;
+  if (m == SilhouetteMethod::kAuto) {
+    const double motion = internal::MotionRange(offsets);
+    m = motion > options.pan_min_motion_px ? SilhouetteMethod::kPan : SilhouetteMethod::kBackground;
+    // An animal that stays in place before a backdrop the border's colours
+    // describe: the median holds it, and a pan over flat colours has nothing
+    // to track (in_place_animal.h).
+    const internal::InPlaceAnimal a = internal::FindInPlaceAnimal(
+        sampler.Frames(), sampler.indices(), motion, options.min_area_fraction);
+    plan->reason = internal::DescribeInPlace(a, motion, m == SilhouetteMethod::kPan);
+    if (a.in_place) {
+      plan->in_place_box = a.box;
+      return Status::Ok();
+    }
+  }
   if (m == SilhouetteMethod::kBackground)
     plan->segmenter = internal::FixedCameraWithMedian(sampler.Frames(), options, plan->lanes);
   else
@@ -109,6 +128,18 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
   return Status::Ok();
 }
 
+// Method auto on an animal that stays in place: the tracked GrabCut path
+// from the box Prepare found.
+Result<Silhouettes> ExtractInPlace(const std::string& input, const SilhouetteOptions& options,
+                                   const Plan& plan, const ProgressFn& progress) {
+  SilhouetteOptions tracked = options;
+  tracked.method = SilhouetteMethod::kGrabCut;
+  tracked.prompt = plan.in_place_box;
+  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s,
+                           internal::ExtractFromFrameMasks(input, tracked, progress));
+  s.method_reason = plan.reason;
+  return s;
+}
 
 // Every frame's silhouette: its box mask cropped around its centroid at the
 // clip's crop size, on `lanes` threads. Frees the box masks.
@@ -167,9 +198,11 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   FrameSource* src = &prefetch;
   plan.lanes = internal::LaneCount(options.num_threads);
   KEYANIM_RETURN_IF_ERROR(Prepare(*src, options, &plan, progress));
+  if (!plan.in_place_box.empty()) return ExtractInPlace(input, options, plan, progress);
   Silhouettes s;
   s.source = input, s.method = plan.segmenter->method();
   s.background = plan.segmenter->background_path();
+  s.method_reason = std::move(plan.reason);
   s.width = options.width, s.height = options.height, s.blur_sigma = options.blur_sigma;
   s.frame_width = src->width(), s.frame_height = src->height();
   std::vector<internal::BoxMask> boxes;

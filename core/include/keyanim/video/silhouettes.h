@@ -135,6 +135,9 @@ struct Silhouettes {
   std::string source;                                       // input path
   SilhouetteMethod method = SilhouetteMethod::kBackground;  // as run (never kAuto)
   std::string background;                  // background image used ("" = median / mosaic)
+  // Method auto: what it measured and why it picked `method`, one line; ""
+  // when the method was given.
+  std::string method_reason;
   int width = 0, height = 0;               // silhouette size
   int frame_width = 0, frame_height = 0;   // source frame size
   double crop_width = 0, crop_height = 0;  // source pixels covered by a silhouette
