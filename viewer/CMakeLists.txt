@@ -18,7 +18,8 @@ add_library(keyanim::viewer ALIAS keyanim_viewer)
 target_include_directories(keyanim_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(keyanim_viewer
   PUBLIC keyanim_plugin_api keyanim_core
-  PRIVATE keyanim_gl keyanim_exporter glfw glm::glm PkgConfig::IMGUI keyanim_warnings)
+  PRIVATE keyanim_gl keyanim_exporter keyanim_app nlohmann_json::nlohmann_json glfw glm::glm
+          PkgConfig::IMGUI keyanim_warnings)
 
 # The argv form of `view` is built from its Syntax by the batch host's bridge,
 # so `keyanim view --help` and its parse are the same as every other command's.

@@ -167,6 +167,35 @@ TEST_F(ConsoleTest, HelpListsTheConsoleWordsAndTheCommands) {
   EXPECT_NE(all.find("tsTime"), std::string::npos) << all;
 }
 
+// The owner's words (the viewer's `masks`) take the rest of the line, show
+// their result or their one-line error, are listed by help and are not undone.
+TEST_F(ConsoleTest, OwnersWordsRunBeforeTheRegistry) {
+  std::vector<std::string> got;
+  console_.AddWord("tsShow", "tsShow [on|off]: a display option",
+                   [&got](const std::string& args) -> Result<std::string> {
+                     got.push_back(args);
+                     if (args == "bad") return InvalidArgument("'bad': expected on or off");
+                     return "shown " + args;
+                   });
+  ASSERT_TRUE(console_.Submit("tsShow   on ").ok());
+  EXPECT_EQ(Last().kind, Kind::kResult);
+  EXPECT_EQ(Last().text, "shown on");
+  ASSERT_TRUE(console_.Submit("tsShow").ok());
+  const Status bad = console_.Submit("tsShow bad");
+  EXPECT_EQ(bad.message(), "tsShow: 'bad': expected on or off");
+  EXPECT_EQ(Last().kind, Kind::kError);
+  EXPECT_EQ(Last().text, "error: tsShow: 'bad': expected on or off");
+  EXPECT_EQ(got, (std::vector<std::string>{"on", "", "bad"}));
+  EXPECT_FALSE(console_.CanUndo());
+  // A longer word that starts with it is not it: the registry answers.
+  EXPECT_FALSE(console_.Submit("tsShowMore").ok());
+  EXPECT_EQ(got.size(), 3u);
+  ASSERT_TRUE(console_.Submit("help").ok());
+  std::string all;
+  for (const ConsoleLine& line : console_.lines()) all += line.text + "\n";
+  EXPECT_NE(all.find("viewer: tsShow [on|off]: a display option"), std::string::npos) << all;
+}
+
 TEST_F(ConsoleTest, HistoryWalksBackAndForth) {
   for (const std::string line : {"tsTime -t 1", "tsEcho", "tsEcho", "tsTime -t 2"})
     ASSERT_TRUE(console_.Submit(line).ok());

@@ -62,13 +62,38 @@ Status Console::Submit(const std::string& raw) {
     Help(text);
     return Status::Ok();
   }
+  Status status;
+  if (RunWord(text, &status)) return status;
   return RunCommand(text);
+}
+
+void Console::AddWord(const std::string& name, const std::string& usage, Word run) {
+  words_.push_back({name, usage, std::move(run)});
+}
+
+bool Console::RunWord(const std::string& text, Status* status) {
+  const size_t end = text.find_first_of(" \t");
+  const std::string first = text.substr(0, end);
+  for (const OwnWord& w : words_) {
+    if (w.name != first) continue;
+    Result<std::string> done = w.run(end == std::string::npos ? "" : Trim(text.substr(end)));
+    if (done.ok()) {
+      if (!done->empty()) AddLine(ConsoleLine::Kind::kResult, *done);
+      *status = Status::Ok();
+    } else {
+      *status = done.status().WithContext(w.name);
+      AddLine(ConsoleLine::Kind::kError, "error: " + status->message());
+    }
+    return true;
+  }
+  return false;
 }
 
 void Console::Help(const std::string& text) {
   AddLine(ConsoleLine::Kind::kResult,
           "console: undo, redo (also Ctrl+Z / Ctrl+Shift+Z outside the input line), clear, "
           "help, help NAME; up/down recall earlier lines");
+  for (const OwnWord& w : words_) AddLine(ConsoleLine::Kind::kResult, "viewer: " + w.usage);
   if (registry_ == nullptr) return;
   Result<std::unique_ptr<plugin::Command>> help = plugin::Execute(*registry_, host_, text);
   if (help.ok() && !(*help)->result().empty())

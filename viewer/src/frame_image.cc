@@ -62,14 +62,9 @@ void BlitInset(const Image& im, int x, int y, int iw, int ih, int fb_h) {
 
 }  // namespace
 
-// The video and silhouette insets of a screenshot: stacked at the top left,
-// a quarter of the width each.
-void DrawInsets(const std::vector<Image>& video, const std::vector<Image>& silhouettes, int frame,
-                int w, int h) {
+void DrawInsets(const std::vector<Image>& images, int w, int h) {
   int y = 8;
-  for (const std::vector<Image>* frames : {&video, &silhouettes}) {
-    if (frames->empty()) continue;
-    const Image& im = (*frames)[std::min<size_t>(frame, frames->size() - 1)];
+  for (const Image& im : images) {
     const int iw = w / 4, ih = iw * im.height / std::max(im.width, 1);
     BlitInset(im, 8, y, iw, ih, h);
     y += ih + 4;

@@ -15,9 +15,8 @@ namespace keyanim::gl {
 Image ReadFramebuffer(int w, int h);
 // Uploads `im` (1, 3 or 4 channels, BGR order) into texture `tex`.
 void UploadTexture(GLuint tex, const Image& im);
-// The video and silhouette frames `frame` drawn as insets at the top left of
-// the bound draw framebuffer (w x h), a quarter of its width each.
-void DrawInsets(const std::vector<Image>& video, const std::vector<Image>& silhouettes, int frame,
-                int w, int h);
+// `images` drawn as insets stacked at the top left of the bound draw
+// framebuffer (w x h), each scaled to a quarter of its width.
+void DrawInsets(const std::vector<Image>& images, int w, int h);
 
 }  // namespace keyanim::gl

@@ -48,7 +48,12 @@ plugin::Syntax ViewCommand::MakeSyntax() {
       MakeFlag("", "animation", ArgType::kString, "Animation to start with (default: the first)"));
   s.AddFlag(MakeFlag("", "video", ArgType::kString,
                      "Clip shown in the inset, synced with the animation"));
-  s.AddFlag(MakeFlag("", "silhouettes", ArgType::kString, "Folder of silhouettes/masks, synced"));
+  s.AddFlag(MakeFlag("", "silhouettes", ArgType::kString,
+                     "Folder of `keyanim silhouettes --out DIR` (its video too), or of silhouette "
+                     "images, synced"));
+  s.AddFlag(MakeFlag("", "mask-overlay", ArgType::kBool,
+                     "Overlay the masks and their confidence on the video inset (key M, console "
+                     "`masks`)"));
   s.AddFlag(MakeFlag("", "mode", ArgType::kString, "skinned | pieces | ellipsoids | skeleton",
                      d.mode, {"skinned", "pieces", "ellipsoids", "skeleton"}));
   s.AddFlag(MakeFlag("", "screenshot", ArgType::kString, "Render one frame to this PNG and exit"));
@@ -87,6 +92,7 @@ Status ViewCommand::DoIt(const plugin::ArgDatabase& args, plugin::Host& host) {
   if (args.IsFlagSet("exit-after")) o.exit_after_frames = args.GetInt("exit-after");
   o.screenshot_window = args.IsFlagSet("screenshot-window") && args.GetBool("screenshot-window");
   o.ui = args.IsFlagSet("ui") && args.GetBool("ui");
+  o.mask_overlay = args.IsFlagSet("mask-overlay") && args.GetBool("mask-overlay");
   for (int i = 0; i < args.FlagUses("exec"); ++i) o.exec.push_back(args.GetString("exec", i));
   o.registry = host.GetRegistry();
   o.quiet = host.Quiet();

@@ -25,6 +25,7 @@
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/silhouettes.h"
 #include "scene_renderer.h"
+#include "segmentation_inset.h"
 #include "viewer_ui.h"
 
 namespace keyanim {
@@ -100,19 +101,40 @@ Status LoadTenParameters(const ViewerOptions& o, ViewerScene& s) {
   return Status::Ok();
 }
 
-// A params file's run folder holds silhouettes.json (whose "source" is the
-// video) and silhouettes/: shown when --video / --silhouettes are not given.
-void RunFolderDefaults(const ViewerOptions& o, ViewerScene& s) {
-  const fs::path dir = fs::path(o.file).parent_path();
+// A silhouettes folder (`keyanim silhouettes --out DIR`, or a run folder)
+// holds silhouettes.json, whose "source" is the video, and silhouettes/:
+// shown unless --video / --silhouettes say otherwise. Its masks/ feed the
+// overlay. Silent when DIR holds no record: a params file may stand alone.
+void SilhouetteFolderDefaults(const ViewerOptions& o, const fs::path& dir, ViewerScene& s) {
   std::error_code ec;
   if (!fs::exists(dir / "silhouettes.json", ec)) return;
   Result<Silhouettes> sil = ReadSilhouettes(dir.string());
   if (!sil.ok()) return;
-  if (o.silhouettes.empty()) s.silhouettes = sil->images;
+  s.silhouettes_dir = dir.string();
+  s.silhouettes = sil->images;
   if (o.video.empty() && fs::exists(sil->source, ec)) {
     Result<std::vector<Image>> frames = ReadAllFrames(sil->source);
     if (frames.ok()) s.video = std::move(*frames);
   }
+}
+
+// --silhouettes DIR: the folder of `keyanim silhouettes` (DIR/silhouettes.json),
+// else a folder of images; a silhouettes/ folder inside one of the former
+// still finds the masks beside it.
+Status LoadSilhouettes(const ViewerOptions& o, ViewerScene& s) {
+  const fs::path dir(o.silhouettes);
+  std::error_code ec;
+  if (fs::exists(dir / "silhouettes.json", ec)) {
+    KEYANIM_RETURN_IF_ERROR(ReadSilhouettes(dir.string()).status());
+    SilhouetteFolderDefaults(o, dir, s);
+    return Status::Ok();
+  }
+  KEYANIM_ASSIGN_OR_RETURN(s.silhouettes, ReadAllFrames(o.silhouettes));
+  const fs::path parent = dir.lexically_normal().parent_path();
+  if (dir.lexically_normal().filename() == "silhouettes" &&
+      fs::exists(parent / "silhouettes.json", ec))
+    s.silhouettes_dir = parent.string();
+  return Status::Ok();
 }
 
 Status LoadRigFile(const std::string& path, ViewerScene& s) {
@@ -132,7 +154,7 @@ Status LoadRigFile(const std::string& path, ViewerScene& s) {
 Status LoadScene(const ViewerOptions& o, ViewerScene& s) {
   if (IsParamsFile(o.file)) {
     KEYANIM_RETURN_IF_ERROR(LoadTenParameters(o, s));
-    RunFolderDefaults(o, s);
+    SilhouetteFolderDefaults(o, fs::path(o.file).parent_path(), s);
   } else if (!o.file.empty() || !o.rig.empty()) {
     KEYANIM_RETURN_IF_ERROR(LoadRigFile(o.file.empty() ? o.rig : o.file, s));
   }
@@ -146,9 +168,8 @@ Status LoadScene(const ViewerOptions& o, ViewerScene& s) {
   if (!o.video.empty()) {
     KEYANIM_ASSIGN_OR_RETURN(s.video, ReadAllFrames(o.video));
   }
-  if (!o.silhouettes.empty()) {
-    KEYANIM_ASSIGN_OR_RETURN(s.silhouettes, ReadAllFrames(o.silhouettes));
-  }
+  if (!o.silhouettes.empty()) KEYANIM_RETURN_IF_ERROR(LoadSilhouettes(o, s));
+  if (o.mask_overlay) KEYANIM_RETURN_IF_ERROR(viewer::SetMaskOverlay(s, true));
   return Status::Ok();
 }
 
@@ -248,7 +269,11 @@ Status HeadlessScreenshot(const ViewerOptions& o, ViewerScene& s, PlayState& p, 
     if (status.ok()) {
       view.renderer->Draw(pose, gl::OrbitCamera::Side(*rig, w, h), static_cast<DisplayMode>(p.mode),
                           w, h, true);
-      gl::DrawInsets(s.video, s.silhouettes, viewer::CurrentFrame(s, p), w, h);
+      const int frame = viewer::CurrentFrame(s, p);
+      std::vector<Image> insets = viewer::VideoInset(s, frame, w / 4);
+      if (!s.silhouettes.empty())
+        insets.push_back(s.silhouettes[std::min<size_t>(frame, s.silhouettes.size() - 1)]);
+      gl::DrawInsets(insets, w, h);
       glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
       im = gl::ReadFramebuffer(w, h);
     }
@@ -261,7 +286,7 @@ Status HeadlessScreenshot(const ViewerOptions& o, ViewerScene& s, PlayState& p, 
 
 // One frame of the window: UI, then the rig as the UI's commands left it.
 void DrawFrame(ViewerScene& s, PlayState& p, RigView& view, bool ui, int fw, int fh,
-               GLuint tex[2]) {
+               GLuint tex[3]) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
@@ -293,8 +318,8 @@ void DrawFrame(ViewerScene& s, PlayState& p, RigView& view, bool ui, int fw, int
 }
 
 Status WindowLoop(GLFWwindow* win, const ViewerOptions& o, ViewerScene& s, PlayState& p) {
-  GLuint tex[2];
-  glGenTextures(2, tex);
+  GLuint tex[3];
+  glGenTextures(3, tex);
   Status status = Status::Ok();
   {
     RigView view;
@@ -321,7 +346,7 @@ Status WindowLoop(GLFWwindow* win, const ViewerOptions& o, ViewerScene& s, PlayS
       if (o.exit_after_frames > 0 && n >= o.exit_after_frames) break;
     }
   }
-  glDeleteTextures(2, tex);
+  glDeleteTextures(3, tex);
   return status;
 }
 
@@ -383,6 +408,9 @@ Status RunViewer(const ViewerOptions& o) {
   ViewerScene s;
   s.host = &host;
   s.console = &console;
+  console.AddWord("masks",
+                  "masks [on|off]: the mask overlay and confidence on the video inset (also M)",
+                  [&s](const std::string& args) { return viewer::MasksWord(s, args); });
   KEYANIM_RETURN_IF_ERROR(LoadScene(o, s));
   host.SetCurrentTime(o.frame);
   viewer_running = true;

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "frame_image.h"
+#include "segmentation_inset.h"
 
 namespace keyanim::viewer {
 
@@ -83,13 +84,24 @@ void SourceCombo(PlayState& p) {
   ImGui::EndCombo();
 }
 
-void Insets(const ViewerScene& s, int frame, GLuint tex[2]) {
-  for (int k = 0; k < 2; ++k) {
-    const std::vector<Image>& frames = k == 0 ? s.video : s.silhouettes;
-    if (frames.empty()) continue;
-    const Image& im = frames[std::min<size_t>(frame, frames.size() - 1)];
+// The video (with the mask overlay and its confidence strip when on), then
+// the silhouette.
+void Insets(ViewerScene& s, int frame, GLuint tex[3]) {
+  const float iw = 340.0f;
+  std::vector<Image> images = VideoInset(s, frame, static_cast<int>(iw));
+  if (!s.silhouettes.empty())
+    images.push_back(s.silhouettes[std::min<size_t>(frame, s.silhouettes.size() - 1)]);
+  if (!s.video.empty()) {
+    bool on = s.show_masks;
+    if (ImGui::Checkbox("mask overlay (M)", &on)) {
+      const Status st = SetMaskOverlay(s, on);
+      if (!st.ok()) s.console->AddLine(ConsoleLine::Kind::kError, "error: masks: " + st.message());
+    }
+  }
+  for (size_t k = 0; k < images.size() && k < 3; ++k) {
+    const Image& im = images[k];
     gl::UploadTexture(tex[k], im);
-    const float iw = 340.0f, ih = iw * im.height / std::max(im.width, 1);
+    const float ih = iw * im.height / std::max(im.width, 1);
     ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex[k])), ImVec2(iw, ih));
   }
 }
@@ -150,7 +162,7 @@ void AdvanceTime(ViewerScene& s, PlayState& p, double dt) {
   s.host->SetCurrentTime(t);
 }
 
-void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[2]) {
+void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[3]) {
   const PlaybackSource& src = CurrentSource(p);
   const Rig* rig = s.host->GetRig();
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
@@ -191,7 +203,7 @@ void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[2]) {
   TenParameterSliders(s, p, frame);
   if (ImGui::Button("side view")) p.camera = gl::OrbitCamera::Side(*rig, w, h);
   ImGui::SameLine();
-  ImGui::TextDisabled("space play, arrows step, F frame");
+  ImGui::TextDisabled("space play, arrows step, F frame, M masks");
   ImGui::TextDisabled("Ctrl+Z undo, Ctrl+Shift+Z redo, ` console");
   Insets(s, frame, tex);
   ImGui::End();
@@ -257,6 +269,10 @@ void HandleInput(ViewerScene& s, PlayState& p, int w, int h) {
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
       (void)(io.KeyShift ? s.console->Redo() : s.console->Undo());
     if (ImGui::IsKeyPressed(GLFW_KEY_GRAVE_ACCENT, false)) p.show_console = !p.show_console;
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_M, false)) {
+      const Status st = SetMaskOverlay(s, !s.show_masks);
+      if (!st.ok()) s.console->AddLine(ConsoleLine::Kind::kError, "error: masks: " + st.message());
+    }
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) p.playing = !p.playing;
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)))
       SetFrame(s, p, (CurrentFrame(s, p) + 1) % n);

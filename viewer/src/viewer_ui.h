@@ -10,6 +10,7 @@
 
 #include "keyanim/video/image.h"
 #include "keyanim/viewer/console.h"
+#include "keyanim/viewer/mask_track.h"
 #include "keyanim/viewer/playback.h"
 #include "keyanim/viewer/viewer_host.h"
 #include "scene_renderer.h"
@@ -24,6 +25,11 @@ struct ViewerScene {
   TenParameterScene ten;
   std::vector<Image> video, silhouettes;  // frame-synced insets
   std::vector<int> file_keys;             // keys.json beside a rig file
+  // The `keyanim silhouettes` folder the insets come from ("" = none): the
+  // masks and confidence of the overlay are read from it when it is turned on.
+  std::string silhouettes_dir;
+  MaskTrack masks;
+  bool show_masks = false;  // the mask overlay on the video inset
 };
 
 struct PlayState {
@@ -49,9 +55,10 @@ int CurrentFrame(const ViewerScene& s, const PlayState& p);
 // Advances the host's time by `dt` seconds of playback (wraps or stops at the end).
 void AdvanceTime(ViewerScene& s, PlayState& p, double dt);
 
-void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[2]);
+// `tex`: the insets' textures (video, confidence strip, silhouette).
+void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[3]);
 void ConsoleWindow(ViewerScene& s, PlayState& p, int w, int h);
-// Space, arrows, F, Ctrl+Z / Ctrl+Shift+Z (outside text input); drag, wheel.
+// Space, arrows, F, M, Ctrl+Z / Ctrl+Shift+Z (outside text input); drag, wheel.
 void HandleInput(ViewerScene& s, PlayState& p, int w, int h);
 
 }  // namespace keyanim::viewer

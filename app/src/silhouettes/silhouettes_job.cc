@@ -5,6 +5,7 @@
 
 #include "keyanim/app/frame_size.h"
 #include "keyanim/app/silhouettes.h"
+#include "keyanim/base/file_util.h"
 #include "keyanim/base/staged_dir.h"
 #include "keyanim/video/silhouettes.h"
 
@@ -62,9 +63,20 @@ Result<SilhouetteOptions> ToOptions(const SilhouettesOptions& c) {
   return o;
 }
 
-// A tracked frame whose mask overlaps its predecessor's (moved) less than
-// this: a drop-out filled from the previous frame, or an abrupt change.
-constexpr double kLowConfidence = 0.5;
+// Each frame's confidence added to the staged silhouettes.json, so a viewer
+// of the folder can show where the segmentation doubted (core's record holds
+// the geometry only).
+Status RecordConfidence(const Silhouettes& s, const std::string& dir) {
+  const std::string path = (fs::path(dir) / "silhouettes.json").string();
+  KEYANIM_ASSIGN_OR_RETURN(const std::string text, ReadFile(path));
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("frames") || !j["frames"].is_array() ||
+      j["frames"].size() != s.frames.size())
+    return DataLoss(path + ": not the record just written");
+  for (size_t i = 0; i < s.frames.size(); ++i)
+    j["frames"][i]["confidence"] = s.frames[i].confidence;
+  return WriteFileAtomic(path, j.dump(1) + "\n");
+}
 
 void Summarize(const SilhouettesOptions& c, SilhouettesResult* r) {
   const Silhouettes& s = r->silhouettes;
@@ -91,11 +103,12 @@ void Summarize(const SilhouettesOptions& c, SilhouettesResult* r) {
                            s.crop_height, c.out.c_str()));
   int low = 0, first_low = -1;
   for (int i = 0; i < s.size(); ++i)
-    if (s.frames[i].confidence < kLowConfidence) first_low = first_low < 0 ? i : first_low, ++low;
+    if (s.frames[i].confidence < kLowSilhouetteConfidence)
+      first_low = first_low < 0 ? i : first_low, ++low;
   if (low > 0)
-    r->messages.Info(Sprintf(
-        "silhouettes: warning: low confidence on %d frames (first %d): check the masks", low,
-        first_low));
+    r->messages.Info(
+        Sprintf("silhouettes: warning: low confidence on %d frames (first %d): check the masks",
+                low, first_low));
   if (iou.empty()) return;
   std::string lines;
   for (size_t i = 0; i < iou.size(); ++i) lines += Sprintf("frame %04zu IoU %.4f\n", i, iou[i]);
@@ -133,6 +146,7 @@ Result<SilhouettesResult> RunSilhouettes(const SilhouettesOptions& c, const Prog
   };
   KEYANIM_ASSIGN_OR_RETURN(r.silhouettes, ExtractSilhouettes(c.input, options, progress));
   KEYANIM_RETURN_IF_ERROR(WriteSilhouetteFiles(r.silhouettes, staged.path()));
+  KEYANIM_RETURN_IF_ERROR(RecordConfidence(r.silhouettes, staged.path()));
   KEYANIM_RETURN_IF_ERROR(staged.Commit());
   Summarize(c, &r);
   return r;

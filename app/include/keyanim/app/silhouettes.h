@@ -1,8 +1,8 @@
 // `keyanim silhouettes`: segmentation of the animal in a video or image
 // folder -> DIR/silhouettes/%04d.png (blurred, the PCA's input),
 // DIR/masks/%04d.png (full-frame masks, 255 = animal), DIR/silhouettes.json
-// (docs/formats.md). All or nothing: the files are built in a staging folder
-// and moved into DIR at the end.
+// (docs/formats.md, with each frame's confidence). All or nothing: the files
+// are built in a staging folder and moved into DIR at the end.
 #pragma once
 
 #include <string>
@@ -15,6 +15,11 @@
 #include "keyanim/video/silhouettes.h"
 
 namespace keyanim::app {
+
+// A tracked frame whose mask overlaps its predecessor's (moved by the flow)
+// less than this is a drop-out filled from the previous frame or an abrupt
+// change: the command warns about such frames and the viewer flags them.
+inline constexpr double kLowSilhouetteConfidence = 0.5;
 
 struct SilhouettesOptions {
   std::string input;  // video file or image folder

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,8 @@ class Console {
 
   // Runs one line typed by the user: `undo`, `redo`, `clear` (the
   // scrollback), `help` (the console's words, then the registry's command
-  // list) are the console's own; anything else goes to plugin::Execute().
+  // list) are the console's own, then the words of AddWord(); anything else
+  // goes to plugin::Execute().
   // The line is echoed as a kCommand line and added to the history; the
   // command's result follows as kResult lines, its error as one kError line
   // "error: <message>". Undoable commands go on the undo queue (a new one
@@ -42,6 +44,14 @@ class Console {
   // commands on this console's undo queue. Error: "FILE:LINE: message",
   // also shown as a kError line.
   Status RunScriptFile(const std::string& path);
+
+  // A word of the console's owner for what is not the scene (the viewer's
+  // display options, which are not undone): a line whose first word is
+  // `name` runs `run` with the rest of the line (trimmed, "" when none). Its
+  // result is shown as a kResult line, its error as one kError line
+  // "error: <name>: <message>" and returned so. `help` lists `usage`.
+  using Word = std::function<Result<std::string>(const std::string& args)>;
+  void AddWord(const std::string& name, const std::string& usage, Word run);
 
   // Ctrl+Z / Ctrl+Shift+Z. Error when there is nothing to undo / redo (shown
   // as a kError line too).
@@ -73,6 +83,14 @@ class Console {
  private:
   Status RunCommand(const std::string& text);
   void Help(const std::string& text);
+  // Runs an AddWord() word when `text` starts with one; false otherwise.
+  bool RunWord(const std::string& text, Status* status);
+
+  struct OwnWord {
+    std::string name, usage;
+    Word run;
+  };
+  std::vector<OwnWord> words_;
 
   const plugin::Registry* registry_;
   plugin::Host& host_;

@@ -22,11 +22,19 @@ struct ViewerOptions {
   // May be empty: the scene is then `rig`, or whatever the startup commands
   // load (kaLoadRig), or empty until the console loads a rig.
   std::string file;
-  std::string rig;               // the rig for a params file (default: the file's "rig", as
-                                 // given or relative to the params file's folder)
-  std::string animation;         // initial animation (default: the first)
-  std::string video;             // optional clip shown in the inset, frame-synced
-  std::string silhouettes;       // optional folder of silhouette/mask images, frame-synced
+  std::string rig;        // the rig for a params file (default: the file's "rig", as
+                          // given or relative to the params file's folder)
+  std::string animation;  // initial animation (default: the first)
+  std::string video;      // optional clip shown in the inset, frame-synced
+  // Optional, frame-synced: the folder of `keyanim silhouettes VIDEO --out
+  // DIR` (its silhouettes/, and its video unless `video` is given), or any
+  // folder of silhouette/mask images.
+  std::string silhouettes;
+  // Overlay each frame's mask (DIR/masks/, the full-frame masks of
+  // `keyanim silhouettes`) and its confidence on the video inset; DIR is
+  // `silhouettes`, or the params file's run folder. Also the M key and the
+  // console's `masks [on|off]`.
+  bool mask_overlay = false;
   std::string mode = "skinned";  // skinned | pieces | ellipsoids | skeleton
   // Headless: render frame `frame` to this PNG and exit (EGL, no window)...
   std::string screenshot;
@@ -60,7 +68,9 @@ struct ViewerOptions {
 // Errors (one line): a startup command's error (exec: "<command>: ...",
 // script: "FILE:LINE: ..."), the file is missing or not a rig (or not a params file,
 // or its rig is not found: pass --rig), no display / no GL 3.3,
-// an unreadable video or silhouette folder, a bad size or mode.
+// an unreadable video or silhouette folder, a bad size or mode; with
+// mask_overlay: no video, no silhouettes folder, its masks/ missing
+// ("DIR/masks: no masks folder ..."), or masks that do not match the video.
 Status RunViewer(const ViewerOptions& options);
 
 }  // namespace keyanim
