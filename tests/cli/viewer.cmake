@@ -114,3 +114,51 @@ add_test(NAME cli_view_params_window_xvfb
          COMMAND xvfb-run -a ${KEYANIM_EXE} view ${_run10}/animation.params.json --exit-after 20
                  --size 900x600)
 set_tests_properties(cli_view_params_window_xvfb PROPERTIES FIXTURES_REQUIRED view_params)
+# The mask overlay (--mask-overlay, the console's `masks`) on the sample
+# clip's `keyanim silhouettes` folder: the screenshot shows the mask's tint
+# where frame 3's mask is (scripts/overlay_check.cc), and the shot without
+# it does not. A folder without masks/ (a run folder: core's writer makes
+# none) and a scene without a video are one-line errors.
+set(_ov_sil ${KEYANIM_TEST_TMP_DIR}/overlay_sil)
+add_executable(keyanim_overlay_check ${CMAKE_CURRENT_LIST_DIR}/scripts/overlay_check.cc)
+target_link_libraries(keyanim_overlay_check PRIVATE keyanim_core keyanim_warnings)
+add_test(NAME cli_view_overlay_silhouettes
+         COMMAND ${KEYANIM_EXE} silhouettes ${_sample}/clip.mp4 --out ${_ov_sil})
+set_tests_properties(cli_view_overlay_silhouettes PROPERTIES FIXTURES_SETUP view_overlay
+  PASS_REGULAR_EXPRESSION "silhouettes: 12 frames")
+add_test(NAME cli_view_overlay_screenshot
+         COMMAND ${KEYANIM_EXE} view ${_horse} --silhouettes ${_ov_sil} --mask-overlay
+                 --screenshot ${_shot_dir}/overlay_on.png --frame 3 --size 640x360)
+set_tests_properties(cli_view_overlay_screenshot PROPERTIES FIXTURES_REQUIRED view_overlay
+                     FIXTURES_SETUP view_overlay_shots)
+add_test(NAME cli_view_overlay_plain
+         COMMAND ${KEYANIM_EXE} view ${_horse} --silhouettes ${_ov_sil}
+                 --screenshot ${_shot_dir}/overlay_off.png --frame 3 --size 640x360)
+set_tests_properties(cli_view_overlay_plain PROPERTIES FIXTURES_REQUIRED view_overlay
+                     FIXTURES_SETUP view_overlay_shots)
+add_test(NAME cli_view_overlay_picture
+         COMMAND keyanim_overlay_check ${_shot_dir}/overlay_on.png ${_shot_dir}/overlay_off.png
+                 ${_ov_sil}/masks/0003.png)
+set_tests_properties(cli_view_overlay_picture PROPERTIES FIXTURES_REQUIRED view_overlay_shots
+  PASS_REGULAR_EXPRESSION "^overlay on the mask: [0-9]+ tint pixels")
+# The check can fail: the plain shot has no tint.
+add_test(NAME cli_view_overlay_picture_plain
+         COMMAND keyanim_overlay_check ${_shot_dir}/overlay_off.png ${_shot_dir}/overlay_off.png
+                 ${_ov_sil}/masks/0003.png)
+set_tests_properties(cli_view_overlay_picture_plain PROPERTIES FIXTURES_REQUIRED view_overlay_shots
+  PASS_REGULAR_EXPRESSION "^no overlay: 0 tint pixels")
+add_test(NAME cli_view_overlay_console_word
+         COMMAND ${KEYANIM_EXE} view ${_horse} --silhouettes ${_ov_sil} --exec "masks on"
+                 --screenshot ${_shot_dir}/overlay_word.png --frame 3 --size 640x360)
+set_tests_properties(cli_view_overlay_console_word PROPERTIES FIXTURES_REQUIRED view_overlay
+  PASS_REGULAR_EXPRESSION "^mask overlay on: [^\n]*overlay_sil/masks \\(12 frames\\)\n$")
+add_test(NAME cli_view_overlay_no_masks
+         COMMAND ${KEYANIM_EXE} view ${_run10}/animation.params.json --mask-overlay
+                 --screenshot ${_run10}/overlay.png)
+set_tests_properties(cli_view_overlay_no_masks PROPERTIES FIXTURES_REQUIRED view_params
+  PASS_REGULAR_EXPRESSION
+  "^keyanim: error: [^\n]*view_params_run/masks: no masks folder \\(`keyanim silhouettes VIDEO --out DIR` writes it\\)\n$")
+add_test(NAME cli_view_overlay_no_video
+         COMMAND ${KEYANIM_EXE} view ${_horse} --mask-overlay --screenshot ${_shot_dir}/nov.png)
+set_tests_properties(cli_view_overlay_no_video PROPERTIES
+  PASS_REGULAR_EXPRESSION "^keyanim: error: view: no video in the inset to overlay the masks on\n$")

@@ -203,8 +203,8 @@ void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[3]) {
   TenParameterSliders(s, p, frame);
   if (ImGui::Button("side view")) p.camera = gl::OrbitCamera::Side(*rig, w, h);
   ImGui::SameLine();
-  ImGui::TextDisabled("space play, arrows step, F frame, M masks");
-  ImGui::TextDisabled("Ctrl+Z undo, Ctrl+Shift+Z redo, ` console");
+  ImGui::TextDisabled("space play, arrows step, F frame");
+  ImGui::TextDisabled("M masks, Ctrl+Z undo, Ctrl+Shift+Z redo, ` console");
   Insets(s, frame, tex);
   ImGui::End();
 }
