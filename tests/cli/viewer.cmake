@@ -162,3 +162,13 @@ add_test(NAME cli_view_overlay_no_video
          COMMAND ${KEYANIM_EXE} view ${_horse} --mask-overlay --screenshot ${_shot_dir}/nov.png)
 set_tests_properties(cli_view_overlay_no_video PROPERTIES
   PASS_REGULAR_EXPRESSION "^keyanim: error: view: no video in the inset to overlay the masks on\n$")
+add_test(NAME cli_view_overlay_bad_word
+         COMMAND ${KEYANIM_EXE} view ${_horse} --silhouettes ${_ov_sil} --exec "masks maybe"
+                 --screenshot ${_shot_dir}/overlay_bad.png)
+set_tests_properties(cli_view_overlay_bad_word PROPERTIES FIXTURES_REQUIRED view_overlay
+  PASS_REGULAR_EXPRESSION "^keyanim: error: view: masks: 'maybe': expected on, off or nothing \\(toggle\\)\n$")
+# The overlay in a real window (the panel's inset and strip) under Xvfb, closed after 20 frames.
+add_test(NAME cli_view_overlay_window_xvfb
+         COMMAND xvfb-run -a ${KEYANIM_EXE} view ${_horse} --silhouettes ${_ov_sil} --mask-overlay
+                 --exit-after 20 --size 900x600)
+set_tests_properties(cli_view_overlay_window_xvfb PROPERTIES FIXTURES_REQUIRED view_overlay)

@@ -86,11 +86,16 @@ void SourceCombo(PlayState& p) {
 
 // The video (with the mask overlay and its confidence strip when on), then
 // the silhouette.
-void Insets(ViewerScene& s, int frame, GLuint tex[3]) {
+void Insets(ViewerScene& s, PlayState& p, int frame, GLuint tex[3]) {
   const float iw = 340.0f;
-  std::vector<Image> images = VideoInset(s, frame, static_cast<int>(iw));
+  if (frame != p.inset_frame || s.show_masks != p.inset_masks || s.video.size() != p.inset_video) {
+    p.inset = VideoInset(s, frame, static_cast<int>(iw));
+    p.inset_frame = frame, p.inset_masks = s.show_masks, p.inset_video = s.video.size();
+  }
+  std::vector<const Image*> images;
+  for (const Image& im : p.inset) images.push_back(&im);
   if (!s.silhouettes.empty())
-    images.push_back(s.silhouettes[std::min<size_t>(frame, s.silhouettes.size() - 1)]);
+    images.push_back(&s.silhouettes[std::min<size_t>(frame, s.silhouettes.size() - 1)]);
   if (!s.video.empty()) {
     bool on = s.show_masks;
     if (ImGui::Checkbox("mask overlay (M)", &on)) {
@@ -99,7 +104,7 @@ void Insets(ViewerScene& s, int frame, GLuint tex[3]) {
     }
   }
   for (size_t k = 0; k < images.size() && k < 3; ++k) {
-    const Image& im = images[k];
+    const Image& im = *images[k];
     gl::UploadTexture(tex[k], im);
     const float ih = iw * im.height / std::max(im.width, 1);
     ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex[k])), ImVec2(iw, ih));
@@ -205,7 +210,7 @@ void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[3]) {
   ImGui::SameLine();
   ImGui::TextDisabled("space play, arrows step, F frame");
   ImGui::TextDisabled("M masks, Ctrl+Z undo, Ctrl+Shift+Z redo, ` console");
-  Insets(s, frame, tex);
+  Insets(s, p, frame, tex);
   ImGui::End();
 }
 

@@ -46,6 +46,12 @@ struct PlayState {
   bool focus_input = true;
   size_t seen_lines = 0;        // scroll to the bottom when more lines arrive
   std::string last_pose_error;  // shown once in the console, not every frame
+  // The video inset as last composited (VideoInset), kept while its frame and
+  // the overlay's switch stay the same: a paused window composites nothing.
+  std::vector<Image> inset;
+  int inset_frame = -1;
+  bool inset_masks = false;
+  size_t inset_video = 0;  // s.video.size() then (the console may load another)
 };
 
 // Re-lists the sources and picks the one to play (the best, unless pinned).
