@@ -10,6 +10,7 @@
 
 #include "keyanim/video/image.h"
 #include "keyanim/viewer/console.h"
+#include "keyanim/viewer/mask_track.h"
 #include "keyanim/viewer/playback.h"
 #include "keyanim/viewer/viewer_host.h"
 #include "scene_renderer.h"
@@ -24,6 +25,11 @@ struct ViewerScene {
   TenParameterScene ten;
   std::vector<Image> video, silhouettes;  // frame-synced insets
   std::vector<int> file_keys;             // keys.json beside a rig file
+  // The `keyanim silhouettes` folder the insets come from ("" = none): the
+  // masks and confidence of the overlay are read from it when it is turned on.
+  std::string silhouettes_dir;
+  MaskTrack masks;
+  bool show_masks = false;  // the mask overlay on the video inset
 };
 
 struct PlayState {
@@ -40,6 +46,12 @@ struct PlayState {
   bool focus_input = true;
   size_t seen_lines = 0;        // scroll to the bottom when more lines arrive
   std::string last_pose_error;  // shown once in the console, not every frame
+  // The video inset as last composited (VideoInset), kept while its frame and
+  // the overlay's switch stay the same: a paused window composites nothing.
+  std::vector<Image> inset;
+  int inset_frame = -1;
+  bool inset_masks = false;
+  size_t inset_video = 0;  // s.video.size() then (the console may load another)
 };
 
 // Re-lists the sources and picks the one to play (the best, unless pinned).
@@ -49,9 +61,10 @@ int CurrentFrame(const ViewerScene& s, const PlayState& p);
 // Advances the host's time by `dt` seconds of playback (wraps or stops at the end).
 void AdvanceTime(ViewerScene& s, PlayState& p, double dt);
 
-void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[2]);
+// `tex`: the insets' textures (video, confidence strip, silhouette).
+void Panel(ViewerScene& s, PlayState& p, int w, int h, GLuint tex[3]);
 void ConsoleWindow(ViewerScene& s, PlayState& p, int w, int h);
-// Space, arrows, F, Ctrl+Z / Ctrl+Shift+Z (outside text input); drag, wheel.
+// Space, arrows, F, M, Ctrl+Z / Ctrl+Shift+Z (outside text input); drag, wheel.
 void HandleInput(ViewerScene& s, PlayState& p, int w, int h);
 
 }  // namespace keyanim::viewer
