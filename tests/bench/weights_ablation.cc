@@ -4,9 +4,14 @@
 // 4, 5, 6 and 8 keys, the ground truth's poses at the keys, every estimator's
 // mean joint error (quaternion blend, anim/evaluate.h) against the span floor
 // of the same keys, and the left/right leg swaps. Prints Markdown.
+// With --suggest 1, instead: the next key (keys/next_key.h) after the 4
+// condition keys against the condition criterion's own 5 keys, for the
+// affine key model and the phase estimator, with the best 5th key the ground
+// truth would pick (the oracle) for scale.
 //
 // Usage: weights_ablation [--clips a,b] [--sources exact,own] [--keys 4,8]
 //                         [--cache DIR]   (projections and keys are cached there)
+//                         [--suggest 1]
 #include <fmt/format.h>
 
 #include <chrono>
@@ -21,6 +26,7 @@
 #include "keyanim/anim/key_poses.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
+#include "keyanim/keys/next_key.h"
 #include "keyanim/model/analysis_model.h"
 #include "keyanim/video/image.h"
 #include "keyanim/video/silhouettes.h"
@@ -168,6 +174,48 @@ Result<Score> Evaluate(const ClipTruth& d, const KeyPoses& poses, const Eigen::M
   return Score{r.mean_joint_error_deg, s.swapped_frames, s.counted_frames};
 }
 
+Result<double> KeyError(const ClipTruth& d, const Eigen::MatrixXd& p, const std::vector<int>& keys,
+                        const WeightEstimatorOptions& o) {
+  KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(d.truth, keys, nullptr, "truth"));
+  KEYANIM_ASSIGN_OR_RETURN(WeightEstimate w, EstimateWeights(p, keys, o));
+  KEYANIM_ASSIGN_OR_RETURN(Score s, Evaluate(d, poses, w.weights));
+  return s.error;
+}
+
+// One row per estimator: 4 condition keys, + the suggested 5th, the condition
+// criterion's 5, + the oracle's 5th (least true error over every frame).
+void SuggestRows(const std::string& clip, const std::string& source, const ClipTruth& d,
+                 const Eigen::MatrixXd& p, const fs::path& cache) {
+  Result<std::vector<int>> k4 = ConditionKeys(p, 4, clip + "." + source, cache);
+  Result<std::vector<int>> k5 = ConditionKeys(p, 5, clip + "." + source, cache);
+  if (!k4.ok() || !k5.ok()) return;
+  for (WeightEstimator e : {WeightEstimator::kAffine, WeightEstimator::kPhase}) {
+    NextKeyOptions no;
+    no.estimator.estimator = e;
+    Result<NextKeySuggestion> s = SuggestNextKey(p, *k4, no);
+    Result<double> e4 = KeyError(d, p, *k4, no.estimator);
+    Result<double> e5 = KeyError(d, p, *k5, no.estimator);
+    if (!s.ok() || !e4.ok() || !e5.ok()) continue;
+    std::vector<int> ks = *k4;
+    ks.push_back(s->frame);
+    Result<double> es = KeyError(d, p, ks, no.estimator);
+    double oracle = 1e9;
+    int oracle_frame = -1;
+    for (int c = 0; c < p.rows(); ++c) {
+      if (std::find(k4->begin(), k4->end(), c) != k4->end()) continue;
+      ks.back() = c;
+      Result<double> ec = KeyError(d, p, ks, no.estimator);
+      if (ec.ok() && *ec < oracle) oracle = *ec, oracle_frame = c;
+    }
+    const double esv = es.ok() ? *es : 1e9;
+    std::printf("| %s | %s | %s | %s | %.2f | %d | %.2f | %s | %.2f | %s | %d | %.2f |\n",
+                clip.c_str(), source.c_str(), WeightEstimatorName(e), FormatKeys(*k4).c_str(),
+                *e4, s->frame, esv, FormatKeys(*k5).c_str(), *e5, esv < *e5 ? "yes" : "no",
+                oracle_frame, oracle);
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -190,6 +238,22 @@ int main(int argc, char** argv) {
   std::vector<int> key_counts;
   for (const std::string& k : Split(args.count("--keys") ? args["--keys"] : "4,5,6,8"))
     key_counts.push_back(std::stoi(k));
+  if (args.count("--suggest")) {
+    std::printf(
+        "| clip | source | estimator | 4 condition keys | error | suggested 5th | error | "
+        "5 condition keys | error | suggested better | oracle 5th | error |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& clip : clips) {
+      int n = 0;
+      Result<ClipTruth> d = LoadTruth(data / "clips" / clip, &n);
+      if (!d.ok()) continue;
+      for (const std::string& source : sources) {
+        Result<Eigen::MatrixXd> p = Projections(data / "clips" / clip, source, cache);
+        if (p.ok()) SuggestRows(clip, source, *d, *p, cache);
+      }
+    }
+    return 0;
+  }
   const std::vector<Config> configs = Configs();
   std::printf("| clip | source | keys | floor | floor (refined) |");
   for (const Config& c : configs) std::printf(" %s |", c.name.c_str());
