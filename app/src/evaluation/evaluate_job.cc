@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "keyanim/anim/ground_truth.h"
+#include "keyanim/anim/key_poses.h"
 #include "keyanim/app/evaluate.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/exporter/rig_import.h"
@@ -14,12 +15,18 @@ Status EvaluateJobOptions::Validate() const {
   if (truth.empty()) return InvalidArgument("--truth is required");
   if (!(moving_threshold_deg >= 0))
     return InvalidArgument("--moving-threshold must be >= 0 degrees");
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i] < 0) return InvalidArgument(fmt::format("--keys: key {} is negative", keys[i]));
+    for (size_t k = 0; k < i; ++k)
+      if (keys[k] == keys[i])
+        return InvalidArgument(fmt::format("--keys: key {} is repeated", keys[i]));
+  }
   return Status::Ok();
 }
 
 namespace {
 
-Result<EvaluationReport> Evaluate(const EvaluateJobOptions& o) {
+Result<EvaluateResult> Evaluate(const EvaluateJobOptions& o) {
   RigImportOptions io;
   io.require_skin = false;
   KEYANIM_ASSIGN_OR_RETURN(Rig anim, ImportRig(o.anim, io));
@@ -43,16 +50,32 @@ Result<EvaluationReport> Evaluate(const EvaluateJobOptions& o) {
   eo.moving_threshold_deg = o.moving_threshold_deg;
   Result<EvaluationReport> report = EvaluateAnimation(anim.skeleton, *clip, truth_frames, eo);
   if (!report.ok()) return report.status().WithContext(name);
-  return report;
+  EvaluateResult r;
+  r.report = std::move(*report);
+  if (o.keys.empty()) return r;
+  for (int k : o.keys)
+    if (k >= clip->num_frames())
+      return InvalidArgument(fmt::format("{}: key {} is out of range (the animation has {} frames)",
+                                         name, k, clip->num_frames()));
+  KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses,
+                           KeyPosesFromClip(truth_frames, o.keys, nullptr, o.truth));
+  Result<SpanFloorComparison> floor = CompareToSpanFloor(
+      anim.skeleton, anim.PelvisJoint(), anim.Size(), poses, truth_frames, r.report, o.blend, eo);
+  if (!floor.ok()) return floor.status().WithContext(name);
+  r.floor = std::move(*floor);
+  return r;
 }
 
 }  // namespace
 
 Result<EvaluateResult> RunEvaluate(const EvaluateJobOptions& o) {
   KEYANIM_RETURN_IF_ERROR(o.Validate());
-  EvaluateResult r;
-  KEYANIM_ASSIGN_OR_RETURN(r.report, Evaluate(o));
-  r.messages.Output(o.json ? EvaluationReportJson(r.report) : EvaluationReportText(r.report));
+  KEYANIM_ASSIGN_OR_RETURN(EvaluateResult r, Evaluate(o));
+  if (o.json)
+    r.messages.Output(r.floor ? EvaluationReportJson(r.report, *r.floor)
+                              : EvaluationReportJson(r.report));
+  else
+    r.messages.Output(EvaluationReportText(r.report) + (r.floor ? SpanFloorText(*r.floor) : ""));
   return r;
 }
 
@@ -87,6 +110,12 @@ std::string EvaluationReportJson(const EvaluationReport& r) {
                            {"mean_deg", e.mean_deg},
                            {"max_deg", e.max_deg},
                            {"euler_abs_deg", e.euler_abs_deg}});
+  return j.dump(1) + "\n";
+}
+
+std::string EvaluationReportJson(const EvaluationReport& report, const SpanFloorComparison& floor) {
+  nlohmann::json j = nlohmann::json::parse(EvaluationReportJson(report));
+  j["span_floor"] = nlohmann::json::parse(SpanFloorJson(floor));
   return j.dump(1) + "\n";
 }
 

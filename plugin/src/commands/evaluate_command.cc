@@ -1,4 +1,5 @@
-// `keyanim evaluate ANIM --truth GT.csv` (app/evaluate.h).
+// `keyanim evaluate ANIM --truth GT.csv [--keys K1,... [--blend B]]` (app/evaluate.h).
+#include "commands/enum_names.h"
 #include "commands/job_command.h"
 #include "keyanim/app/evaluate.h"
 
@@ -10,5 +11,9 @@ KEYANIM_JOB_COMMAND(Evaluate, "evaluate", app::RunEvaluate, app::EvaluateJobOpti
     .Flag("frame-map", &O::frame_map, "clip.json mapping ANIM frame i to truth frame anim_frame")
     .Flag("moving-threshold", &O::moving_threshold_deg,
           "Joints whose true rotation spans more than this many degrees are scored", kShowDefault)
+    .Flag("keys", &O::keys,
+          "Key frames ANIM was predicted from (0-based): also the span floor of these keys, "
+          "their poses the truth's")
+    .Flag("blend", &O::blend, "Blend space of the span floor (the prediction's)", kShowDefault)
     .Flag("json", &O::json, "Print JSON");
 }
