@@ -18,3 +18,10 @@ add_test(NAME cli.evaluate.span_floor_key_out_of_range
                  --truth ${_horse}/gallop.gt.csv --keys 0,10,30)
 set_tests_properties(cli.evaluate.span_floor_key_out_of_range PROPERTIES PASS_REGULAR_EXPRESSION
   "^keyanim: error: evaluate: horse_breed.glb: key 30 is out of range \\(the animation has 30 frames\\)\n$")
+
+# keyanim study's floor column and per-joint table agree with evaluate --keys.
+find_program(KEYANIM_BASH bash REQUIRED)
+add_test(NAME cli.study.span_floor
+         COMMAND ${KEYANIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/span_floor_study_check.sh
+                 ${KEYANIM_EXE} ${PROJECT_SOURCE_DIR}/assets ${KEYANIM_TEST_TMP_DIR}/cli_span_floor_study)
+set_tests_properties(cli.study.span_floor PROPERTIES PASS_REGULAR_EXPRESSION "\nPASS\n")

@@ -7,9 +7,12 @@
 // error is mean_joint_error_deg of the predicted animation (anim/evaluate.h);
 // the study's err (mean |Euler| error over the rotation parameters) comes from
 // keys/optimal.h's exhaustive search, which also gives the optimal keys.
+// The span floor of the condition keys (app/span_floor_report.h) says how much
+// of each error is the weights' and how much the keys'.
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -18,6 +21,7 @@
 #include "keyanim/anim/ground_truth.h"
 #include "keyanim/app/key_model_fit.h"
 #include "keyanim/app/model_input.h"
+#include "keyanim/app/span_floor_report.h"
 #include "keyanim/app/study.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/exporter/rig_import.h"
@@ -25,6 +29,7 @@
 #include "keyanim/keys/condition.h"
 #include "keyanim/keys/optimal.h"
 #include "keyanim/keys/spline.h"
+#include "keyanim/weights/span_floor.h"
 
 namespace keyanim::app {
 
@@ -106,6 +111,33 @@ Result<double> KeyError(const ClipData& d, const Eigen::MatrixXd& p, const std::
   return sum / count;
 }
 
+// The plain span floor of the truth poses at `keys` in `blend` (degrees).
+Result<double> KeyFloor(const ClipData& d, const std::vector<int>& keys, const std::string& blend) {
+  KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(d.truth, keys, nullptr, d.name));
+  SpanFloorOptions fo;
+  KEYANIM_ASSIGN_OR_RETURN(fo.blend, ParseBlendSpace(blend));
+  fo.rig_size = d.rig.Size();
+  KEYANIM_ASSIGN_OR_RETURN(
+      SpanFloor floor, ComputeSpanFloor(d.rig.skeleton, d.rig.PelvisJoint(), poses, d.truth, fo));
+  return floor.floor_deg();
+}
+
+// The prediction from the truth poses at `keys` against their span floor, per joint.
+Result<SpanFloorComparison> KeyFloorPerJoint(const ClipData& d, const Eigen::MatrixXd& p,
+                                             const std::vector<int>& keys,
+                                             const std::string& variant, const std::string& blend) {
+  KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(d.truth, keys, nullptr, d.name));
+  FitOptions fo;
+  KEYANIM_ASSIGN_OR_RETURN(fo.variant, ParseKeyModelVariant(variant));
+  KEYANIM_ASSIGN_OR_RETURN(fo.blend, ParseBlendSpace(blend));
+  KEYANIM_ASSIGN_OR_RETURN(FittedKeyModel fit, FitKeyModel(p, kDefaultFps, keys, fo));
+  KEYANIM_ASSIGN_OR_RETURN(Prediction predicted, Predict(fit, TargetOf(d.rig), poses));
+  KEYANIM_ASSIGN_OR_RETURN(EvaluationReport achieved,
+                           EvaluateAnimation(d.rig.skeleton, predicted.clip, d.truth));
+  return CompareToSpanFloor(d.rig.skeleton, d.rig.PelvisJoint(), d.rig.Size(), poses, d.truth,
+                            achieved, fo.blend, EvaluateOptions{});
+}
+
 // A failed figure: a singular key set, or an exhaustive search refused as too long.
 std::string Fmt(const Result<double>& r) {
   if (r.ok()) return fmt::format("{:.2f}", *r);
@@ -152,9 +184,11 @@ std::string Keys(const std::vector<int>& k) { return FormatKeys(k); }
 // own optimal keys (least study err).
 std::string VariantTable(const ClipData& d, const Eigen::MatrixXd& p, int nc) {
   std::string s = fmt::format(
-      "\n{} keys, every model variant (mean_joint_error_deg; optimal = least study err):\n\n"
-      "| variant | blend | condition keys | error | optimal keys | error | cond / opt |\n"
-      "|---|---|---|---|---|---|---|\n",
+      "\n{} keys, every model variant (mean_joint_error_deg; optimal = least study err; floor = "
+      "span floor of the condition keys in that blend):\n\n"
+      "| variant | blend | condition keys | error | floor | error / floor | optimal keys | error | "
+      "cond / opt |\n"
+      "|---|---|---|---|---|---|---|---|---|\n",
       nc);
   for (const char* v : kVariants) {
     Result<std::vector<int>> ck = CriterionKeys("condition", p, nc, v, d.reference);
@@ -162,11 +196,32 @@ std::string VariantTable(const ClipData& d, const Eigen::MatrixXd& p, int nc) {
     for (const char* b : kBlends) {
       Result<double> ce = ck.ok() ? KeyError(d, p, *ck, v, b) : Result<double>(ck.status());
       Result<double> oe = ok.ok() ? KeyError(d, p, *ok, v, b) : Result<double>(ok.status());
-      s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", v, b, ck.ok() ? Keys(*ck) : "-",
-                       Fmt(ce), ok.ok() ? Keys(*ok) : "(too many combinations)", Fmt(oe),
+      Result<double> cf = ck.ok() ? KeyFloor(d, *ck, b) : Result<double>(ck.status());
+      s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", v, b,
+                       ck.ok() ? Keys(*ck) : "-", Fmt(ce), Fmt(cf),
+                       ce.ok() && cf.ok() && *cf > 0 ? fmt::format("{:.2f}", *ce / *cf) : "-",
+                       ok.ok() ? Keys(*ok) : "(too many combinations)", Fmt(oe),
                        ce.ok() && oe.ok() ? fmt::format("{:.2f}", *ce / *oe) : "-");
     }
   }
+  return s;
+}
+
+// Per joint at the `nc` condition keys (affine, quaternion: the defaults).
+std::string JointFloorTable(const ClipData& d, const Eigen::MatrixXd& p, int nc) {
+  Result<std::vector<int>> k = CriterionKeys("condition", p, nc, "affine", d.reference);
+  Result<SpanFloorComparison> c = k.ok() ? KeyFloorPerJoint(d, p, *k, "affine", "quaternion")
+                                         : Result<SpanFloorComparison>(k.status());
+  if (!c.ok()) return "\nSpan floor per joint: " + c.status().message() + "\n";
+  auto ratio = [](double r) { return std::isinf(r) ? std::string("-") : fmt::format("{:.2f}", r); };
+  std::string s = fmt::format(
+      "\nPer joint at the {} condition keys {} (affine, quaternion; mean angle error in degrees): "
+      "error {:.2f}, span floor {:.2f}, error / floor {}\n\n"
+      "| joint | error | floor | error / floor |\n|---|---|---|---|\n",
+      nc, Keys(*k), c->error_deg, c->floor_deg, ratio(c->ratio()));
+  for (const JointFloor& j : c->joints)
+    s += fmt::format("| {} | {:.2f} | {:.2f} | {} |\n", j.name, j.error_deg, j.floor_deg,
+                     ratio(j.ratio()));
   return s;
 }
 
@@ -273,6 +328,7 @@ Result<StudyResult> RunStudy(const StudyOptions& o) {
                       source == "exact" ? "the exact masks" : "keyanim's own segmentation",
                       MethodName(s->method), in.projections.cols());
     md += VariantTable(d, in.projections, 4);
+    md += JointFloorTable(d, in.projections, 4);
     Result<ModelInput> filtered = ModelInputFromSilhouettes(*s, true, nullptr);
     if (filtered.ok()) {
       Result<std::vector<int>> k =
