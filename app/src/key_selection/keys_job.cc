@@ -1,10 +1,12 @@
 #include <fmt/printf.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "keyanim/app/key_selection.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/keys/condition.h"
+#include "keyanim/keys/next_key.h"
 #include "keyanim/keys/optimal.h"
 #include "keyanim/keys/select_keys.h"
 #include "keyanim/model/analysis_model.h"
@@ -24,6 +26,14 @@ struct Chosen {
 
 Result<Chosen> Choose(const KeysOptions& o, const Eigen::MatrixXd& p, const Eigen::MatrixXd& ref,
                       const KeyModelOptions& km) {
+  if (!o.current.empty()) {
+    KEYANIM_RETURN_IF_ERROR(ValidateKeys(o.current, static_cast<int>(p.rows())));
+    Chosen c{o.current, 0.0};
+    KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd q,
+                             KeyDesignMatrix(p, static_cast<int>(c.keys.size()), km));
+    c.condition = ConditionNumber(SelectRows(q, c.keys));
+    return c;
+  }
   if (o.criterion == KeyCriterion::kOptimal && ref.size() == 0)
     return InvalidArgument("keys: --criterion optimal needs --reference POSES");
   Chosen c;
@@ -90,6 +100,52 @@ Result<json> Stats(const KeysOptions& o, const Eigen::MatrixXd& p, const Eigen::
               {"worst_by_condition", ScoresJson(r.worst_by_condition)}};
 }
 
+const char* EstimatorName(const KeysOptions& o) {
+  if (o.estimator == WeightSource::kRbf) return "rbf";
+  if (o.estimator == WeightSource::kPhase) return "phase";
+  return o.variant == KeyModelVariant::kLinear ? "linear key model" : "affine key model";
+}
+
+// The next key after `keys` (next_key.h), into `out` and `text`.
+Status Suggest(const KeysOptions& o, const Eigen::MatrixXd& p, const std::vector<int>& keys,
+               json* out, std::string* text, KeysResult* result) {
+  NextKeyOptions no;
+  no.estimator.estimator = o.estimator == WeightSource::kRbf       ? WeightEstimator::kRbf
+                           : o.estimator == WeightSource::kPhase   ? WeightEstimator::kPhase
+                           : o.variant == KeyModelVariant::kLinear ? WeightEstimator::kLinear
+                                                                   : WeightEstimator::kAffine;
+  Result<NextKeySuggestion> s = SuggestNextKey(p, keys, no);
+  if (!s.ok()) return s.status().WithContext(BaseName(o.model));
+  std::vector<int> order(p.rows());
+  for (int f = 0; f < p.rows(); ++f) order[f] = f;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return s->residual[a] > s->residual[b]; });
+  order.resize(std::min<size_t>(5, order.size() - keys.size()));
+  const std::string estimator = EstimatorName(o);
+  (*out)["suggest"] = {{"frame", s->frame},
+                       {"estimator", estimator},
+                       {"fallback", s->used == WeightEstimator::kAffine &&
+                                        no.estimator.estimator == WeightEstimator::kPhase},
+                       {"mean_residual", s->mean_residual},
+                       {"mean_residual_after", s->mean_residual_after},
+                       {"frames_to_check", order},
+                       {"residual", std::vector<double>(s->residual.data(),
+                                                        s->residual.data() + s->residual.size())}};
+  if (!o.json) {
+    *text += fmt::sprintf(
+        "suggested next key: frame %d (%s weights; mean residual of the silhouette coordinates "
+        "%.6f -> %.6f)\nframes to check (largest residual):",
+        s->frame, estimator, s->mean_residual, s->mean_residual_after);
+    for (int f : order) *text += fmt::sprintf(" %d (%.6f)", f, s->residual[f]);
+    *text += "\n";
+    if (s->used != no.estimator.estimator)
+      *text += "note: no gait period, the affine key model's weights were used\n";
+  }
+  result->suggested = s->frame;
+  result->frame_residual = s->residual;
+  return Status::Ok();
+}
+
 }  // namespace
 
 const char* TrajectoriesName(Trajectories t) {
@@ -100,6 +156,8 @@ Status KeysOptions::Validate() const {
   if (model.empty()) return InvalidArgument("keys: no model given");
   if (stats && reference.empty()) return InvalidArgument("keys: --stats needs --reference POSES");
   if (max_count < 1) return InvalidArgument("keys: --max-count must be at least 1");
+  if (!current.empty() && !suggest)
+    return InvalidArgument("keys: --keys (the current keys) goes with --suggest");
   return Status::Ok();
 }
 
@@ -109,13 +167,13 @@ Result<std::string> KeysText(const KeysOptions& o, KeysResult* result) {
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, LoadAnalysisModel(o.model));
   const KeyModelVariant variant = o.variant;
   const bool filtered = o.trajectories == Trajectories::kFiltered;
-  const std::string criterion_name = KeyCriterionName(o.criterion);
+  const std::string criterion_name = o.current.empty() ? KeyCriterionName(o.criterion) : "given";
   const std::string variant_name = KeyModelVariantName(o.variant);
   const std::string trajectories_name = TrajectoriesName(o.trajectories);
   if (filtered && model.filtered_trajectories.size() == 0)
     return FailedPrecondition(
         o.model + ": the model has no filtered trajectories (analyzed with --no-filter)");
-  if (o.count < 1 || o.count > model.num_frames)
+  if (o.current.empty() && (o.count < 1 || o.count > model.num_frames))
     return InvalidArgument("keys: --count " + std::to_string(o.count) + " for a model of " +
                            std::to_string(model.num_frames) + " frames");
   if (o.stats && o.reference.empty())
@@ -158,6 +216,7 @@ Result<std::string> KeysText(const KeysOptions& o, KeysResult* result) {
       text += fmt::sprintf("error vs reference: %.6f (sum |Y - Yref|), mean abs %.6f\n",
                            out["error"].get<double>(), out["mean_abs_error"].get<double>());
   }
+  if (o.suggest) KEYANIM_RETURN_IF_ERROR(Suggest(o, p, c.keys, &out, &text, result));
   if (o.stats) {
     KEYANIM_ASSIGN_OR_RETURN(json stats, Stats(o, p, ref, km, &text));
     out["stats"] = stats;

@@ -15,5 +15,14 @@ KEYANIM_JOB_COMMAND(Keys, "keys", app::RunKeys, app::KeysOptions,
     .Flag("stats", &O::stats,
           "With --reference: error statistics per key count (fig. 4.7), best/worst tables")
     .Flag("max-count", &O::max_count, "Largest key count of --stats", kShowDefault)
+    .Flag("suggest", &O::suggest,
+          "Also name the frame where one more key would help most (from the images alone)")
+    .Flag("keys", &O::current,
+          "With --suggest: the current keys, 0-based (default: --count "
+          "keys of --criterion)")
+    .Flag("estimator", &O::estimator,
+          "With --suggest: the weights the prediction will use: key-model (--variant), rbf or "
+          "phase",
+          kShowDefault)
     .Flag("json", &O::json, "Print JSON");
 }

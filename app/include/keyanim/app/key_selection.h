@@ -1,12 +1,15 @@
 // `keyanim keys`: key selection, the key frames (0-based) of an analysis
 // model chosen by one criterion (keys/select_keys.h), with the error against
 // reference poses and the study's exhaustive statistics (fig. 4.7, tables
-// 4.1-4.4) when asked.
+// 4.1-4.4) when asked; with --suggest, the frame where one more key would
+// help most (keys/next_key.h), judged from the images alone.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "keyanim/app/key_model_fit.h"
 #include "keyanim/app/messages.h"
 #include "keyanim/base/status.h"
 #include "keyanim/keys/select_keys.h"
@@ -30,14 +33,23 @@ struct KeysOptions {
   bool stats = false;     // with reference: statistics per key count and the ranked tables
   int max_count = 8;      // largest key count of the statistics
   bool json = false;      // the answer as JSON (else text)
-  // InvalidArgument: no model, stats without reference, max_count < 1.
+  // The next key: after `current` (0-based frames, as given; empty = the
+  // `count` keys of `criterion`), the frame SuggestNextKey names for the
+  // weights of `estimator` (the key model of `variant`, rbf or phase).
+  bool suggest = false;
+  std::vector<int> current;
+  WeightSource estimator = WeightSource::kKeyModel;
+  // InvalidArgument: no model, stats without reference, max_count < 1,
+  // current keys without suggest.
   Status Validate() const;
 };
 
 struct KeysResult {
-  std::vector<int> keys;  // 0-based frames
+  std::vector<int> keys;  // 0-based frames (the current ones with --suggest)
   double condition = 0;
-  Messages messages;  // the keys as text or JSON, with the statistics (kOutput)
+  int suggested = -1;              // the next key with suggest
+  Eigen::VectorXd frame_residual;  // with suggest: n, each frame's doubt (next_key.h)
+  Messages messages;               // the keys as text or JSON, with the statistics (kOutput)
 };
 
 // Errors (one line, naming the model or reference file): unreadable files,
