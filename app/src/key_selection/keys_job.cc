@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "keyanim/app/key_selection.h"
+#include "keyanim/app/next_key.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/keys/condition.h"
-#include "keyanim/keys/next_key.h"
 #include "keyanim/keys/optimal.h"
 #include "keyanim/keys/select_keys.h"
 #include "keyanim/model/analysis_model.h"
@@ -100,32 +100,17 @@ Result<json> Stats(const KeysOptions& o, const Eigen::MatrixXd& p, const Eigen::
               {"worst_by_condition", ScoresJson(r.worst_by_condition)}};
 }
 
-const char* EstimatorName(const KeysOptions& o) {
-  if (o.estimator == WeightSource::kRbf) return "rbf";
-  if (o.estimator == WeightSource::kPhase) return "phase";
-  return o.variant == KeyModelVariant::kLinear ? "linear key model" : "affine key model";
-}
-
 // The next key after `keys` (next_key.h), into `out` and `text`.
 Status Suggest(const KeysOptions& o, const Eigen::MatrixXd& p, const std::vector<int>& keys,
                json* out, std::string* text, KeysResult* result) {
-  NextKeyOptions no;
-  no.estimator.estimator = o.estimator == WeightSource::kRbf       ? WeightEstimator::kRbf
-                           : o.estimator == WeightSource::kPhase   ? WeightEstimator::kPhase
-                           : o.variant == KeyModelVariant::kLinear ? WeightEstimator::kLinear
-                                                                   : WeightEstimator::kAffine;
-  Result<NextKeySuggestion> s = SuggestNextKey(p, keys, no);
+  Result<NextKeySuggestion> s = SuggestNextKeyFor(p, keys, o.estimator, o.variant);
   if (!s.ok()) return s.status().WithContext(BaseName(o.model));
-  std::vector<int> order(p.rows());
-  for (int f = 0; f < p.rows(); ++f) order[f] = f;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return s->residual[a] > s->residual[b]; });
-  order.resize(std::min<size_t>(5, order.size() - keys.size()));
-  const std::string estimator = EstimatorName(o);
+  const std::vector<int> order = FramesToCheck(*s, static_cast<int>(keys.size()));
+  const bool fallback = s->used != EstimatorOf(o.estimator, o.variant);
+  const std::string estimator = WeightsName(o.estimator, o.variant);
   (*out)["suggest"] = {{"frame", s->frame},
                        {"estimator", estimator},
-                       {"fallback", s->used == WeightEstimator::kAffine &&
-                                        no.estimator.estimator == WeightEstimator::kPhase},
+                       {"fallback", fallback},
                        {"mean_residual", s->mean_residual},
                        {"mean_residual_after", s->mean_residual_after},
                        {"frames_to_check", order},
@@ -138,8 +123,7 @@ Status Suggest(const KeysOptions& o, const Eigen::MatrixXd& p, const std::vector
         s->frame, estimator, s->mean_residual, s->mean_residual_after);
     for (int f : order) *text += fmt::sprintf(" %d (%.6f)", f, s->residual[f]);
     *text += "\n";
-    if (s->used != no.estimator.estimator)
-      *text += "note: no gait period, the affine key model's weights were used\n";
+    if (fallback) *text += "note: no gait period, the affine key model's weights were used\n";
   }
   result->suggested = s->frame;
   result->frame_residual = s->residual;

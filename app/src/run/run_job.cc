@@ -7,6 +7,7 @@
 #include "keyanim/anim/ten_parameters.h"
 #include "keyanim/app/cycles.h"
 #include "keyanim/app/model_input.h"
+#include "keyanim/app/next_key.h"
 #include "keyanim/app/prediction_files.h"
 #include "keyanim/app/report.h"
 #include "keyanim/app/run.h"
@@ -163,6 +164,23 @@ Status AddPrediction(const RunOptions& o, const RunFolder& folder, const Rig& ri
   return Status::Ok();
 }
 
+// Where the prediction from `keys` is most in doubt, from the images alone
+// (app/next_key.h, the weights of o.fit): an Info line, nothing when the
+// measure cannot be had (e.g. a key set the estimator refuses with one more key).
+void AddFramesToCheck(const RunOptions& o, const ModelInput& model, const std::vector<int>& keys,
+                      RunResult* r) {
+  Result<NextKeySuggestion> s =
+      SuggestNextKeyFor(model.projections, keys, o.fit.estimator, o.fit.variant);
+  if (!s.ok()) return;
+  r->frames_to_check = FramesToCheck(*s, static_cast<int>(keys.size()));
+  r->suggested_key = s->frame;
+  r->messages.Info(
+      Sprintf("frames to check (%s weights, largest silhouette residual): %s; one "
+              "more key would help most at frame %d (keyanim keys --suggest)",
+              WeightsName(o.fit.estimator, o.fit.variant), FormatKeys(r->frames_to_check).c_str(),
+              s->frame));
+}
+
 // Removes the earlier run's outputs this run did not make, then moves the
 // staged files into the user's folder.
 Status CommitRun(StagedDir& staged, const RunFolder& folder) {
@@ -209,6 +227,7 @@ Result<RunResult> RunRun(const RunOptions& o, const ProgressFn& progress) {
   r.messages.Info(Sprintf("%d frames; keys (%s, %s): %s, condition number %.3g", r.frames,
                           criterion.c_str(), variant.c_str(), FormatKeys(r.keys).c_str(),
                           r.condition));
+  AddFramesToCheck(o, model, r.keys, &r);
   if (o.poses.path.empty())
     KEYANIM_RETURN_IF_ERROR(AddPoseTemplate(folder, rig, r.keys, model.fps, &r.messages));
   else

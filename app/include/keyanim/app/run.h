@@ -39,6 +39,11 @@ struct RunResult {
   int frames = 0;
   std::vector<int> keys;  // 0-based video frames
   double condition = 0;
+  // From the images alone (app/next_key.h, the fit's weights): the frames
+  // whose silhouettes the keys' blend reproduces worst, largest first, and
+  // the frame one more key would help most; empty / -1 when not measurable.
+  std::vector<int> frames_to_check;
+  int suggested_key = -1;
   std::vector<std::string> written;  // the files of the folder, as named after the run
   Messages messages;
 };

@@ -1,0 +1,28 @@
+// The next key and the frames to check (keys/next_key.h) for the weights a
+// command's FitOptions choose: `keyanim keys --suggest` and `keyanim run`.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "keyanim/app/key_model_fit.h"
+#include "keyanim/base/status.h"
+#include "keyanim/keys/next_key.h"
+
+namespace keyanim::app {
+
+// The estimator behind `source` (the key model of `variant`, rbf, phase).
+WeightEstimator EstimatorOf(WeightSource source, KeyModelVariant variant);
+// "affine key model", "linear key model", "rbf", "phase".
+const char* WeightsName(WeightSource source, KeyModelVariant variant);
+
+// SuggestNextKey on `projections` (n x nv) for `keys` with those weights.
+Result<NextKeySuggestion> SuggestNextKeyFor(const Eigen::MatrixXd& projections,
+                                            const std::vector<int>& keys, WeightSource source,
+                                            KeyModelVariant variant);
+
+// The `count` frames of largest residual, largest first (ties: the earlier
+// frame), never a key (their residual is 0 and they come last).
+std::vector<int> FramesToCheck(const NextKeySuggestion& s, int num_keys, int count = 5);
+
+}  // namespace keyanim::app
