@@ -209,9 +209,9 @@ void SuggestRows(const std::string& clip, const std::string& source, const ClipT
     }
     const double esv = es.ok() ? *es : 1e9;
     std::printf("| %s | %s | %s | %s | %.2f | %d | %.2f | %s | %.2f | %s | %d | %.2f |\n",
-                clip.c_str(), source.c_str(), WeightEstimatorName(e), FormatKeys(*k4).c_str(),
-                *e4, s->frame, esv, FormatKeys(*k5).c_str(), *e5, esv < *e5 ? "yes" : "no",
-                oracle_frame, oracle);
+                clip.c_str(), source.c_str(), WeightEstimatorName(e), FormatKeys(*k4).c_str(), *e4,
+                s->frame, esv, FormatKeys(*k5).c_str(), *e5, esv < *e5 ? "yes" : "no", oracle_frame,
+                oracle);
     std::fflush(stdout);
   }
 }
