@@ -152,12 +152,18 @@ add_test(NAME cli_view_overlay_console_word
                  --screenshot ${_shot_dir}/overlay_word.png --frame 3 --size 640x360)
 set_tests_properties(cli_view_overlay_console_word PROPERTIES FIXTURES_REQUIRED view_overlay
   PASS_REGULAR_EXPRESSION "^mask overlay on: [^\n]*overlay_sil/masks \\(12 frames\\)\n$")
+# A run folder holds the masks too: the overlay on its animation, checked
+# against its own frame-3 mask.
+add_test(NAME cli_view_overlay_run_folder
+         COMMAND sh -c "${KEYANIM_EXE} view ${_run10}/animation.params.json --mask-overlay --screenshot ${_run10}/overlay_on.png --frame 3 --size 640x360 && ${KEYANIM_EXE} view ${_run10}/animation.params.json --screenshot ${_run10}/overlay_off.png --frame 3 --size 640x360 && $<TARGET_FILE:keyanim_overlay_check> ${_run10}/overlay_on.png ${_run10}/overlay_off.png ${_run10}/masks/0003.png")
+set_tests_properties(cli_view_overlay_run_folder PROPERTIES FIXTURES_REQUIRED view_params
+  PASS_REGULAR_EXPRESSION "overlay on the mask: [0-9]+ tint pixels, 100.0 % inside the mask's box")
+# The same folder without its masks: the one-line error naming the folder.
 add_test(NAME cli_view_overlay_no_masks
-         COMMAND ${KEYANIM_EXE} view ${_run10}/animation.params.json --mask-overlay
-                 --screenshot ${_run10}/overlay.png)
+         COMMAND sh -c "rm -rf ${_run10}_nomasks && cp -r ${_run10} ${_run10}_nomasks && rm -rf ${_run10}_nomasks/masks && ${KEYANIM_EXE} view ${_run10}_nomasks/animation.params.json --mask-overlay --screenshot ${_run10}_nomasks/overlay.png")
 set_tests_properties(cli_view_overlay_no_masks PROPERTIES FIXTURES_REQUIRED view_params
   PASS_REGULAR_EXPRESSION
-  "^keyanim: error: [^\n]*view_params_run/masks: no masks folder \\(`keyanim silhouettes VIDEO --out DIR` writes it\\)\n$")
+  "^keyanim: error: [^\n]*view_params_run_nomasks/masks: no masks folder \\(`keyanim silhouettes VIDEO --out DIR` writes it\\)\n$")
 add_test(NAME cli_view_overlay_no_video
          COMMAND ${KEYANIM_EXE} view ${_horse} --mask-overlay --screenshot ${_shot_dir}/nov.png)
 set_tests_properties(cli_view_overlay_no_video PROPERTIES

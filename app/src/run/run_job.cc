@@ -16,6 +16,8 @@
 #include "keyanim/base/staged_dir.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
+#include "keyanim/video/image.h"
+#include "keyanim/video/mask_import.h"
 
 namespace keyanim::app {
 
@@ -84,6 +86,16 @@ Result<ModelInput> Analyse(const RunOptions& o, const RunFolder& folder, const P
                            int* frames) {
   SilhouetteOptions so;
   so.method = o.method;
+  KEYANIM_RETURN_IF_ERROR(ApplySegmentationHints(o.hints, &so));
+  // Every frame's mask, as `silhouettes` writes them: the viewer overlays
+  // them on the video (--mask-overlay) to show where segmentation failed.
+  const std::string masks = folder.Staged("masks");
+  std::error_code ec;
+  fs::create_directories(masks, ec);
+  if (ec) return IoError(masks + ": cannot create folder: " + ec.message());
+  so.on_mask = [&masks](int i, const Image& mask) {
+    return WriteImage(MaskFileName(masks, i), mask);
+  };
   KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, ExtractSilhouettes(o.video, so, progress));
   KEYANIM_RETURN_IF_ERROR(WriteSilhouettes(s, folder.alias.staging));
   *frames = s.size();
@@ -199,7 +211,8 @@ Status RunOptions::Validate() const {
   if (video.empty()) return InvalidArgument("run: no video given");
   if (rig.empty()) return InvalidArgument("--rig is required");
   if (out_dir.empty()) return InvalidArgument("--out is required");
-  return Status::Ok();
+  SilhouetteOptions unused;
+  return ApplySegmentationHints(hints, &unused);
 }
 
 Result<RunResult> RunRun(const RunOptions& o, const ProgressFn& progress) {

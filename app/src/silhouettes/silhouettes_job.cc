@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "keyanim/app/frame_size.h"
+#include "keyanim/app/segmentation_hints.h"
 #include "keyanim/app/silhouettes.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/base/staged_dir.h"
@@ -18,22 +19,6 @@ std::string Numbered(const std::string& dir, int i) {
   char name[32];
   std::snprintf(name, sizeof(name), "%04d.png", i);
   return (fs::path(dir) / name).string();
-}
-
-// --box X,Y,W,H or --point X,Y on --prompt-frame N.
-Status ReadPrompt(const SilhouettesOptions& c, SilhouettePrompt* p) {
-  std::vector<int> v;
-  if (!c.box.empty() && !c.point.empty()) return InvalidArgument("--box and --point: give one");
-  if (!c.box.empty()) {
-    if (!ParseIntTuple(c.box, ',', &v) || v.size() != 4)
-      return InvalidArgument("--box '" + c.box + "': expected X,Y,W,H");
-    *p = {SilhouettePrompt::Kind::kBox, v[0], v[1], v[2], v[3], c.prompt_frame};
-  } else if (!c.point.empty()) {
-    if (!ParseIntTuple(c.point, ',', &v) || v.size() != 2)
-      return InvalidArgument("--point '" + c.point + "': expected X,Y");
-    *p = {SilhouettePrompt::Kind::kPoint, v[0], v[1], 0, 0, c.prompt_frame};
-  }
-  return Status::Ok();
 }
 
 Result<SilhouetteOptions> ToOptions(const SilhouettesOptions& c) {
@@ -56,26 +41,10 @@ Result<SilhouetteOptions> ToOptions(const SilhouettesOptions& c) {
   // pan mosaic all use it (the noise floor still raises noisy pixels).
   if (c.threshold >= 0) o.diff_threshold = o.quiet_threshold = c.threshold;
   o.num_threads = c.threads;
-  KEYANIM_RETURN_IF_ERROR(ReadPrompt(c, &o.prompt));
-  o.masks_dir = c.masks, o.model_path = c.model, o.learned_size = c.learned_size;
+  KEYANIM_RETURN_IF_ERROR(ApplySegmentationHints(c.hints, &o));
   if (c.sigma >= 0) o.blur_sigma = c.sigma;
   KEYANIM_RETURN_IF_ERROR(o.Validate());
   return o;
-}
-
-// Each frame's confidence added to the staged silhouettes.json, so a viewer
-// of the folder can show where the segmentation doubted (core's record holds
-// the geometry only).
-Status RecordConfidence(const Silhouettes& s, const std::string& dir) {
-  const std::string path = (fs::path(dir) / "silhouettes.json").string();
-  KEYANIM_ASSIGN_OR_RETURN(const std::string text, ReadFile(path));
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (!j.is_object() || !j.contains("frames") || !j["frames"].is_array() ||
-      j["frames"].size() != s.frames.size())
-    return DataLoss(path + ": not the record just written");
-  for (size_t i = 0; i < s.frames.size(); ++i)
-    j["frames"][i]["confidence"] = s.frames[i].confidence;
-  return WriteFileAtomic(path, j.dump(1) + "\n");
 }
 
 void Summarize(const SilhouettesOptions& c, SilhouettesResult* r) {
@@ -149,7 +118,6 @@ Result<SilhouettesResult> RunSilhouettes(const SilhouettesOptions& c, const Prog
   };
   KEYANIM_ASSIGN_OR_RETURN(r.silhouettes, ExtractSilhouettes(c.input, options, progress));
   KEYANIM_RETURN_IF_ERROR(WriteSilhouetteFiles(r.silhouettes, staged.path()));
-  KEYANIM_RETURN_IF_ERROR(RecordConfidence(r.silhouettes, staged.path()));
   KEYANIM_RETURN_IF_ERROR(staged.Commit());
   Summarize(c, &r);
   return r;

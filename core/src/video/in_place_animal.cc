@@ -11,7 +11,8 @@ namespace {
 
 // The box grows by this share of its size on every side: GrabCut labels
 // everything outside it background, and the border contrast misses the
-// animal's parts of the backdrop's colour (a horse's white legs on white).
+// animal's parts of the backdrop's colour (a horse's white legs on white,
+// a grey wolf's pale belly before a grey sky).
 constexpr double kBoxMargin = 0.2;
 
 SilhouettePrompt GrownBox(const MaskMoments& m, int width, int height, int frame) {
@@ -38,10 +39,15 @@ InPlaceAnimal FindInPlaceAnimal(const std::vector<const Image*>& sampled,
   std::vector<int> votes(static_cast<size_t>(w) * h, 0);
   double mean_area = 0;
   MaskMoments first_moments;
+  int ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
   for (size_t i = 0; i < sampled.size(); ++i) {
     const Image mask = BorderContrastMask(*sampled[i], BorderContrastParams());
     const MaskMoments m = ComputeMaskMoments(mask);
     if (i == 0) first_moments = m;
+    if (m.area > 0) {
+      ux0 = std::min(ux0, m.box_x), uy0 = std::min(uy0, m.box_y);
+      ux1 = std::max(ux1, m.box_x + m.box_width), uy1 = std::max(uy1, m.box_y + m.box_height);
+    }
     mean_area += static_cast<double>(m.area) / sampled.size();
     for (size_t p = 0; p < votes.size(); ++p) votes[p] += mask.data[p] != 0;
   }
@@ -53,7 +59,11 @@ InPlaceAnimal FindInPlaceAnimal(const std::vector<const Image*>& sampled,
   a.animal_width = first_moments.box_width;
   a.in_place = a.persistence >= kMinPersistence && a.area_fraction >= min_area_fraction &&
                first_moments.area > 0 && motion_px < a.animal_width;
-  if (a.in_place) a.box = GrownBox(first_moments, w, h, indices.empty() ? 0 : indices.front());
+  if (a.in_place) {
+    MaskMoments reach = first_moments;
+    reach.box_x = ux0, reach.box_y = uy0, reach.box_width = ux1 - ux0, reach.box_height = uy1 - uy0;
+    a.box = GrownBox(reach, w, h, indices.empty() ? 0 : indices.front());
+  }
   return a;
 }
 

@@ -22,7 +22,10 @@ struct InPlaceAnimal {
   double persistence = 0;
   double area_fraction = 0;  // the first frame's mask area / the frame's area
   int animal_width = 0;      // the first frame's mask box width, frame pixels
-  SilhouettePrompt box;      // on frame `box.frame`: the first frame's mask box, grown
+  // On frame `box.frame`: the box of every sampled frame's mask together (the
+  // animal's reach over its stride: one frame's marks miss the parts of the
+  // backdrop's colour), grown by a fifth on every side.
+  SilhouettePrompt box;
 };
 
 // `sampled`: frames spread over the clip (the scan's FrameSampler), with their

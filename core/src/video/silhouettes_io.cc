@@ -31,7 +31,8 @@ json ToJson(const Silhouettes& s) {
                       {"centroid", {f.centroid_x, f.centroid_y}},
                       {"box", {f.box_x, f.box_y, f.box_width, f.box_height}},
                       {"area", f.area},
-                      {"camera_offset", {f.camera_x, f.camera_y}}});
+                      {"camera_offset", {f.camera_x, f.camera_y}},
+                      {"confidence", f.confidence}});
   }
   return {{"format", kFormat},
           {"version", kVersion},
@@ -70,6 +71,8 @@ Status FromJson(const json& j, const std::string& file, Silhouettes* s) {
     r.box_width = f.at("box").at(2), r.box_height = f.at("box").at(3);
     r.area = f.at("area");
     r.camera_x = f.at("camera_offset").at(0), r.camera_y = f.at("camera_offset").at(1);
+    // Absent in files written before it was recorded: no doubt recorded.
+    r.confidence = f.value("confidence", 1.0);
     s->frames.push_back(r);
   }
   if (j.at("count").get<size_t>() != s->frames.size())

@@ -16,5 +16,7 @@ KEYANIM_JOB_COMMAND(Run, "run", app::RunRun, app::RunOptions,
     .Flag("out", &O::out_dir, "Output folder", kRequired)
     .Flag("count", &O::num_keys, "Number of keys", kShowDefault)
     .Then(KeyModelFlags(&O::fit))
-    .Flag("method", &O::method, "Segmentation: auto, color, background, pan, learned", kShowDefault);
+    .Flag("method", &O::method,
+          "Segmentation: auto, color, background, pan, learned, grabcut or masks", kShowDefault)
+    .Then(SegmentationHintFlags(&O::hints));
 }

@@ -1,6 +1,7 @@
 // `keyanim silhouettes INPUT --out DIR` (app/silhouettes.h).
 #include "commands/enum_names.h"
 #include "commands/job_command.h"
+#include "commands/shared_flags.h"
 #include "keyanim/app/silhouettes.h"
 
 KEYANIM_JOB_COMMAND(Silhouettes, "silhouettes", app::RunSilhouettes, app::SilhouettesOptions,
@@ -22,13 +23,6 @@ KEYANIM_JOB_COMMAND(Silhouettes, "silhouettes", app::RunSilhouettes, app::Silhou
           "first look, 16 against the learnt background)")
     .Flag("threads", &O::threads, "Threads segmenting frames (0: one per core)", kShowDefault)
     .Flag("sigma", &O::sigma, "Blur sigma in silhouette pixels")
-    .Flag("box", &O::box, "The animal's box X,Y,W,H on the prompt frame (learned, grabcut)")
-    .Flag("point", &O::point, "A pixel X,Y of the animal on the prompt frame (learned, grabcut)")
-    .Flag("prompt-frame", &O::prompt_frame, "Frame of --box / --point", kShowDefault)
-    .Flag("masks", &O::masks,
-          "Folder of your masks %04d.png (0/255, palette or alpha; method masks): no segmentation")
-    .Flag("model", &O::model, "Learned model (default: the one scripts/setup_learned.sh caches)")
-    .Flag("learned-size", &O::learned_size,
-          "Learned model input's longer side, a multiple of 64 (0: default)", kShowDefault)
+    .Then(SegmentationHintFlags(&O::hints))
     .Flag("json", &O::json, "Print a JSON summary on stdout");
 }

@@ -48,21 +48,23 @@ TEST(BorderContrast, AFrameOfBorderColoursOnlyIsEmpty) {
   EXPECT_EQ(ComputeMaskMoments(mask).area, 0);
 }
 
-TEST(InPlaceAnimal, AnAnimalThatStaysPutGetsItsGrownBox) {
-  // The legs swing, the body stays: 1200 px of body in every frame and the
-  // 80 px leg in different places, so persistence = 1200 / 1280.
-  std::vector<Image> frames = {Frame(60, 0), Frame(60, 12), Frame(60, 24), Frame(60, 36)};
+TEST(InPlaceAnimal, AnAnimalThatStaysPutGetsTheBoxOfItsReach) {
+  // The leg swings, the body stays: 1200 px of body in every frame and the
+  // 80 px leg in different places, so persistence = 1200 / 1280. On the last
+  // frame the leg reaches past the body, to x = 104.
+  std::vector<Image> frames = {Frame(60, 0), Frame(60, 12), Frame(60, 24), Frame(60, 40)};
   std::vector<const Image*> sampled;
   for (const Image& f : frames) sampled.push_back(&f);
   const InPlaceAnimal a = FindInPlaceAnimal(sampled, {0, 10, 20, 30}, 3.0, 0.0005);
   EXPECT_TRUE(a.in_place);
   EXPECT_NEAR(a.persistence, 1200.0 / 1280.0, 1e-9);
-  EXPECT_EQ(a.animal_width, 40);
-  // Frame 0's box [60, 100) x [30, 80) grown by 20 % (8 px, 10 px) a side.
+  EXPECT_EQ(a.animal_width, 40);  // frame 0's
+  // The frames' marks together: [60, 104) x [30, 80), grown by 20 % a side
+  // (8.8 -> 9 px, 10 px).
   EXPECT_EQ(a.box.kind, SilhouettePrompt::Kind::kBox);
-  EXPECT_EQ(a.box.x, 52);
+  EXPECT_EQ(a.box.x, 51);
   EXPECT_EQ(a.box.y, 20);
-  EXPECT_EQ(a.box.width, 56);
+  EXPECT_EQ(a.box.width, 62);
   EXPECT_EQ(a.box.height, 70);
   EXPECT_EQ(a.box.frame, 0);
 }

@@ -15,6 +15,7 @@
 #include "keyanim/app/key_model_fit.h"
 #include "keyanim/app/key_poses.h"
 #include "keyanim/app/messages.h"
+#include "keyanim/app/segmentation_hints.h"
 #include "keyanim/base/progress.h"
 #include "keyanim/base/status.h"
 #include "keyanim/keys/select_keys.h"
@@ -31,7 +32,9 @@ struct RunOptions {
   KeyCriterion criterion = KeyCriterion::kCondition;  // only kCondition is wired
   FitOptions fit;
   SilhouetteMethod method = SilhouetteMethod::kAuto;
-  // InvalidArgument: no video, rig or out_dir, num_keys < 1, another criterion.
+  SegmentationHints hints;  // a prompt, the user's masks, the learned model
+  // InvalidArgument: no video, rig or out_dir, num_keys < 1, another
+  // criterion, malformed hints.
   Status Validate() const;
 };
 

@@ -10,6 +10,7 @@
 
 #include "keyanim/app/frame_size.h"
 #include "keyanim/app/messages.h"
+#include "keyanim/app/segmentation_hints.h"
 #include "keyanim/base/progress.h"
 #include "keyanim/base/status.h"
 #include "keyanim/video/silhouettes.h"
@@ -33,12 +34,7 @@ struct SilhouettesOptions {
   int threshold = -1;         // foreground threshold, 1..254 (-1: library defaults)
   int threads = 0;            // segmenting threads (0: one per core)
   double sigma = -1;          // blur sigma in output pixels (-1: library default)
-  std::string box;            // prompt "X,Y,W,H" on prompt_frame (learned, grabcut)
-  std::string point;          // prompt "X,Y" on prompt_frame
-  int prompt_frame = 0;       // frame of the prompt, 0-based
-  std::string masks;          // the user's masks %04d.png (method masks): no segmentation
-  std::string model;          // learned model (empty: the one scripts/setup_learned.sh caches)
-  int learned_size = 0;       // learned model input's longer side (0: the default)
+  SegmentationHints hints;    // a prompt, the user's masks, the learned model
   bool json = false;          // the summary as JSON
   // InvalidArgument for a malformed hint, size or threshold, no input or out.
   Status Validate() const;
