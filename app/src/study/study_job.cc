@@ -91,21 +91,35 @@ Result<ClipData> LoadClipData(const std::string& clip_dir, int n) {
   return d;
 }
 
+// The truth poses at `keys` and the key model's prediction from them.
+struct KeyPrediction {
+  KeyPoses poses;
+  Prediction predicted;
+};
+Result<KeyPrediction> PredictFromTruthKeys(const ClipData& d, const Eigen::MatrixXd& p,
+                                           const std::vector<int>& keys, const std::string& variant,
+                                           const std::string& blend, FitOptions* fo) {
+  KeyPrediction k;
+  KEYANIM_ASSIGN_OR_RETURN(k.poses, KeyPosesFromClip(d.truth, keys, nullptr, d.name));
+  KEYANIM_ASSIGN_OR_RETURN(fo->variant, ParseKeyModelVariant(variant));
+  KEYANIM_ASSIGN_OR_RETURN(fo->blend, ParseBlendSpace(blend));
+  KEYANIM_ASSIGN_OR_RETURN(FittedKeyModel fit, FitKeyModel(p, kDefaultFps, keys, *fo));
+  KEYANIM_ASSIGN_OR_RETURN(k.predicted, Predict(fit, TargetOf(d.rig), k.poses));
+  return k;
+}
+
 // mean_joint_error_deg of the prediction from the truth poses at `keys`.
 Result<double> KeyError(const ClipData& d, const Eigen::MatrixXd& p, const std::vector<int>& keys,
                         const std::string& variant, const std::string& blend) {
-  KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(d.truth, keys, nullptr, d.name));
   FitOptions fo;
-  KEYANIM_ASSIGN_OR_RETURN(fo.variant, ParseKeyModelVariant(variant));
-  KEYANIM_ASSIGN_OR_RETURN(fo.blend, ParseBlendSpace(blend));
-  KEYANIM_ASSIGN_OR_RETURN(FittedKeyModel fit, FitKeyModel(p, kDefaultFps, keys, fo));
-  KEYANIM_ASSIGN_OR_RETURN(Prediction predicted, Predict(fit, TargetOf(d.rig), poses));
+  KEYANIM_ASSIGN_OR_RETURN(KeyPrediction k, PredictFromTruthKeys(d, p, keys, variant, blend, &fo));
   double sum = 0;
   int count = 0;
   for (int f = 0; f < d.truth.num_frames(); ++f)
     for (int j = 0; j < d.rig.skeleton.num_joints(); ++j)
       if (d.moving[j]) {
-        sum += AngleBetweenDeg(predicted.clip.frames[f][j].rotation, d.truth.frames[f][j].rotation);
+        sum +=
+            AngleBetweenDeg(k.predicted.clip.frames[f][j].rotation, d.truth.frames[f][j].rotation);
         ++count;
       }
   return sum / count;
@@ -126,15 +140,11 @@ Result<double> KeyFloor(const ClipData& d, const std::vector<int>& keys, const s
 Result<SpanFloorComparison> KeyFloorPerJoint(const ClipData& d, const Eigen::MatrixXd& p,
                                              const std::vector<int>& keys,
                                              const std::string& variant, const std::string& blend) {
-  KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(d.truth, keys, nullptr, d.name));
   FitOptions fo;
-  KEYANIM_ASSIGN_OR_RETURN(fo.variant, ParseKeyModelVariant(variant));
-  KEYANIM_ASSIGN_OR_RETURN(fo.blend, ParseBlendSpace(blend));
-  KEYANIM_ASSIGN_OR_RETURN(FittedKeyModel fit, FitKeyModel(p, kDefaultFps, keys, fo));
-  KEYANIM_ASSIGN_OR_RETURN(Prediction predicted, Predict(fit, TargetOf(d.rig), poses));
+  KEYANIM_ASSIGN_OR_RETURN(KeyPrediction k, PredictFromTruthKeys(d, p, keys, variant, blend, &fo));
   KEYANIM_ASSIGN_OR_RETURN(EvaluationReport achieved,
-                           EvaluateAnimation(d.rig.skeleton, predicted.clip, d.truth));
-  return CompareToSpanFloor(d.rig.skeleton, d.rig.PelvisJoint(), d.rig.Size(), poses, d.truth,
+                           EvaluateAnimation(d.rig.skeleton, k.predicted.clip, d.truth));
+  return CompareToSpanFloor(d.rig.skeleton, d.rig.PelvisJoint(), d.rig.Size(), k.poses, d.truth,
                             achieved, fo.blend, EvaluateOptions{});
 }
 
