@@ -30,7 +30,9 @@ void ApplyRunRecord(ReportOptions* o) {
   Result<std::string> text = ReadFile((folder / "run.json").string());
   if (!text.ok()) return;
   const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || j.value("format", "") != "keyanim.run") return;
+  // The type first: value() would throw on a "format" that is not a string.
+  if (j.is_discarded() || !j.is_object() || !j.contains("format") || j["format"] != "keyanim.run")
+    return;
   auto path = [&](const char* key) {
     const std::string v = j.value(key, std::string());
     return v.empty() || fs::path(v).is_absolute() ? v : (folder / v).string();

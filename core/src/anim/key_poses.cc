@@ -3,6 +3,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "base/json_format.h"
 #include "keyanim/base/file_util.h"
 
 namespace keyanim {
@@ -38,9 +39,7 @@ Result<KeyPoses> KeyPosesFromJsonText(const std::string& text, const std::string
                                       const std::vector<int>& keys) {
   const std::string& name = path;  // errors name the file as the user gave it
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  // value() would throw on a "format" that is not a string: test the type first.
-  if (j.is_discarded() || !j.is_object() || !j.contains("format") || !j["format"].is_string() ||
-      j["format"].get<std::string>() != "keyanim.key_poses")
+  if (j.is_discarded() || !internal::HasJsonFormat(j, "keyanim.key_poses"))
     return DataLoss(name + ": not a keyanim.key_poses JSON file");
   if (!j.contains("joints") || !j["joints"].is_array() || !j.contains("keys") ||
       !j["keys"].is_array())

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/json_format.h"
 #include "keyanim/base/file_util.h"
 
 namespace keyanim {
@@ -24,7 +25,7 @@ Result<TenParameters> ReadTenParameters(const std::string& path) {
   KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
   const std::string& name = path;
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || j.value("format", "") != "keyanim.params")
+  if (j.is_discarded() || !internal::HasJsonFormat(j, "keyanim.params"))
     return DataLoss(name + ": not a keyanim.params JSON file");
   TenParameters t;
   t.source_path = path;
@@ -57,7 +58,7 @@ Result<TenParameters> ReadTenParameters(const std::string& path) {
 Result<std::vector<int>> ReadKeyFramesJson(const std::string& path) {
   KEYANIM_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || j.value("format", "") != "keyanim.keys")
+  if (j.is_discarded() || !internal::HasJsonFormat(j, "keyanim.keys"))
     return DataLoss(path + ": not a keyanim.keys JSON file");
   try {
     return j.at("keys").get<std::vector<int>>();

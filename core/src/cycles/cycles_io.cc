@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "base/json_format.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/cycles/cycles.h"
 
@@ -142,7 +143,7 @@ Result<CycleFile> LoadCycleFile(const std::string& path) {
   CycleFile f;
   try {
     const json j = json::parse(text);
-    if (j.value("format", "") != kFormat)
+    if (!internal::HasJsonFormat(j, kFormat))
       return DataLoss(path + ": not a keyanim cycles file (format is not \"keyanim-cycles\")");
     if (j.value("version", 0) != kVersion)
       return DataLoss(path + ": unsupported cycles file version");

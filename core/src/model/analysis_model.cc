@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "base/json_format.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/image.h"
 
@@ -250,7 +251,7 @@ Status ReadHeader(const json& j, AnalysisModel* m) {
 
 // Errors name `path`, or the .bin for what concerns the arrays file.
 Status ReadModel(const std::string& path, const json& j, AnalysisModel* m) {
-  if (j.value("format", "") != "keyanim-analysis-model")
+  if (!internal::HasJsonFormat(j, "keyanim-analysis-model"))
     return DataLoss(path + ": not a keyanim analysis model (format field)");
   if (j.value("version", 0) != 1)
     return DataLoss(path + ": unsupported model version " + j.value("version", json(0)).dump());

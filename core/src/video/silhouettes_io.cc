@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "base/json_format.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/base/staged_dir.h"
 #include "keyanim/video/silhouettes.h"
@@ -52,7 +53,7 @@ json ToJson(const Silhouettes& s) {
 }
 
 Status FromJson(const json& j, const std::string& file, Silhouettes* s) {
-  if (j.value("format", "") != kFormat)
+  if (!internal::HasJsonFormat(j, kFormat))
     return DataLoss(file + ": not a keyanim silhouettes file (format is not '" +
                     std::string(kFormat) + "')");
   if (j.value("version", 0) != kVersion)
