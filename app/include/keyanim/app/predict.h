@@ -22,7 +22,8 @@ struct PredictOptions {
   std::string out;  // prefix: OUT.glb, OUT.bvh, OUT.params.json, OUT.params.csv
   FitOptions fit;
   BvhRotationOrder bvh_order = BvhRotationOrder::kZXY;
-  // InvalidArgument for no keys, no --out, no model, rig or poses.
+  // InvalidArgument for no keys or a single key, no --out, no model, rig or
+  // poses. Keys given out of clip order are sorted (and the result says so).
   Status Validate() const;
 };
 
