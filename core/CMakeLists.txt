@@ -46,8 +46,12 @@ keyanim_core_settings(keyanim_video)
 target_link_libraries(keyanim_video PRIVATE keyanim_video_impl)
 # Only the entry point leaves the module, and its own calls bind inside it:
 # a host's forwarders of the same names (keyanim_core) never interpose.
-target_link_options(keyanim_video PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined
-                    -Wl,-Bsymbolic)
+target_link_options(keyanim_video PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
+if(NOT KEYANIM_BUILD_FUZZERS)
+  # Every symbol resolved at link time; a sanitizer build leaves the
+  # sanitizer's runtime to the executable that loads the module.
+  target_link_options(keyanim_video PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(keyanim_video PROPERTIES
   PREFIX "lib" OUTPUT_NAME keyanim_video
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
