@@ -13,6 +13,7 @@ PACKAGES=(
   chromium  # headless test of keyanim report (tests/cli/cycles.cmake)
   blender python3-numpy  # headless test of the Blender add-on (its glTF importer needs numpy)
   slurm-wlm munge  # examples/export_clips.sh --slurm, tested on a local single-node Slurm
+  jq  # JSON checks in tests/cli/scripts/*.sh
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

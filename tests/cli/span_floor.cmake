@@ -21,6 +21,7 @@ set_tests_properties(cli.evaluate.span_floor_key_out_of_range PROPERTIES PASS_RE
 
 # keyanim study's floor column and per-joint table agree with evaluate --keys.
 find_program(KEYANIM_BASH bash REQUIRED)
+find_program(KEYANIM_JQ jq REQUIRED)  # the check script reads evaluate --json with it
 add_test(NAME cli.study.span_floor
          COMMAND ${KEYANIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/span_floor_study_check.sh
                  ${KEYANIM_EXE} ${PROJECT_SOURCE_DIR}/assets ${KEYANIM_TEST_TMP_DIR}/cli_span_floor_study)
