@@ -11,13 +11,12 @@
 #include "keyanim/app/prediction_files.h"
 #include "keyanim/app/report.h"
 #include "keyanim/app/run.h"
+#include "keyanim/app/silhouettes.h"
 #include "keyanim/app/staging.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/base/staged_dir.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
-#include "keyanim/video/image.h"
-#include "keyanim/video/mask_import.h"
 
 namespace keyanim::app {
 
@@ -81,22 +80,18 @@ std::string RunRecordJson(const RunOptions& o) {
   return j.dump(1) + "\n";
 }
 
-// Silhouettes, then the analysis model (DIR/model.json) the key model reads.
+// Silhouettes (and their messages), then the analysis model (DIR/model.json)
+// the key model reads.
 Result<ModelInput> Analyse(const RunOptions& o, const RunFolder& folder, const ProgressFn& progress,
-                           int* frames) {
+                           int* frames, Messages* messages) {
   SilhouetteOptions so;
   so.method = o.method;
   KEYANIM_RETURN_IF_ERROR(ApplySegmentationHints(o.hints, &so));
   // Every frame's mask, as `silhouettes` writes them: the viewer overlays
   // them on the video (--mask-overlay) to show where segmentation failed.
-  const std::string masks = folder.Staged("masks");
-  std::error_code ec;
-  fs::create_directories(masks, ec);
-  if (ec) return IoError(masks + ": cannot create folder: " + ec.message());
-  so.on_mask = [&masks](int i, const Image& mask) {
-    return WriteImage(MaskFileName(masks, i), mask);
-  };
+  KEYANIM_ASSIGN_OR_RETURN(so.on_mask, MaskFolderWriter(folder.alias.staging));
   KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, ExtractSilhouettes(o.video, so, progress));
+  AddSilhouetteMessages(s, o.out_dir, messages);
   KEYANIM_RETURN_IF_ERROR(WriteSilhouettes(s, folder.alias.staging));
   *frames = s.size();
   AnalysisModel model;
@@ -224,7 +219,7 @@ Result<RunResult> RunRun(const RunOptions& o, const ProgressFn& progress) {
   KEYANIM_ASSIGN_OR_RETURN(StagedDir staged, StagedDir::Create(o.out_dir));
   RunFolder folder{o.out_dir, FolderAlias{staged.path(), o.out_dir}};
   RunResult r;
-  KEYANIM_ASSIGN_OR_RETURN(ModelInput model, Analyse(o, folder, progress, &r.frames));
+  KEYANIM_ASSIGN_OR_RETURN(ModelInput model, Analyse(o, folder, progress, &r.frames, &r.messages));
   KEYANIM_RETURN_IF_ERROR(WriteFileAtomic(folder.Staged("run.json"), RunRecordJson(o)));
   ConditionSearchOptions co;
   co.model.variant = o.fit.variant;

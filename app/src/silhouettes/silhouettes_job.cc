@@ -1,4 +1,3 @@
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -8,18 +7,13 @@
 #include "keyanim/app/silhouettes.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/base/staged_dir.h"
+#include "keyanim/video/mask_import.h"
 #include "keyanim/video/silhouettes.h"
 
 namespace keyanim::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Numbered(const std::string& dir, int i) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%04d.png", i);
-  return (fs::path(dir) / name).string();
-}
 
 Result<SilhouetteOptions> ToOptions(const SilhouettesOptions& c) {
   SilhouetteOptions o;
@@ -68,19 +62,7 @@ void Summarize(const SilhouettesOptions& c, SilhouettesResult* r) {
     r->messages.Output(j.dump(1));
     return;
   }
-  r->messages.Info(Sprintf("silhouettes: %d frames, method %s, %dx%d (crop %.1fx%.1f px) -> %s",
-                           s.size(), MethodName(s.method).c_str(), s.width, s.height, s.crop_width,
-                           s.crop_height, c.out.c_str()));
-  if (!s.method_reason.empty())
-    r->messages.Info("silhouettes: auto picked " + MethodName(s.method) + ": " + s.method_reason);
-  int low = 0, first_low = -1;
-  for (int i = 0; i < s.size(); ++i)
-    if (s.frames[i].confidence < kLowSilhouetteConfidence)
-      first_low = first_low < 0 ? i : first_low, ++low;
-  if (low > 0)
-    r->messages.Info(
-        Sprintf("silhouettes: warning: low confidence on %d frames (first %d): check the masks",
-                low, first_low));
+  AddSilhouetteMessages(s, c.out, &r->messages);
   if (iou.empty()) return;
   std::string lines;
   for (size_t i = 0; i < iou.size(); ++i) lines += Sprintf("frame %04zu IoU %.4f\n", i, iou[i]);
@@ -101,15 +83,12 @@ Result<SilhouettesResult> RunSilhouettes(const SilhouettesOptions& c, const Prog
   if (!c.truth.empty() && !fs::is_directory(c.truth))
     return NotFound(c.truth + ": no such folder of truth masks");
   KEYANIM_ASSIGN_OR_RETURN(StagedDir staged, StagedDir::Create(c.out));
-  const std::string masks = (fs::path(staged.path()) / "masks").string();
-  std::error_code ec;
-  fs::create_directories(masks, ec);
-  if (ec) return IoError(masks + ": cannot create folder: " + ec.message());
+  KEYANIM_ASSIGN_OR_RETURN(const MaskSink write_mask, MaskFolderWriter(staged.path()));
   SilhouettesResult r;
   options.on_mask = [&](int i, const Image& mask) -> Status {
-    KEYANIM_RETURN_IF_ERROR(WriteImage(Numbered(masks, i), mask));
+    KEYANIM_RETURN_IF_ERROR(write_mask(i, mask));
     if (c.truth.empty()) return Status::Ok();
-    const std::string truth_file = Numbered(c.truth, i);
+    const std::string truth_file = MaskFileName(c.truth, i);
     KEYANIM_ASSIGN_OR_RETURN(Image truth, ReadImage(truth_file, 1));
     Result<double> v = MaskIoU(mask, truth);
     if (!v.ok()) return v.status().WithContext(truth_file);

@@ -22,9 +22,10 @@ struct InPlaceAnimal {
   double persistence = 0;
   double area_fraction = 0;  // the first frame's mask area / the frame's area
   int animal_width = 0;      // the first frame's mask box width, frame pixels
-  // On frame `box.frame`: the box of every sampled frame's mask together (the
+  // On frame `box.frame`: the box of the sampled frames' masks together (the
   // animal's reach over its stride: one frame's marks miss the parts of the
-  // backdrop's colour), grown by a fifth on every side.
+  // backdrop's colour), each edge at its 10th / 90th percentile over the
+  // frames, grown by a fifth on every side.
   SilhouettePrompt box;
 };
 

@@ -128,16 +128,25 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
   return Status::Ok();
 }
 
-// Method auto on an animal that stays in place: the tracked GrabCut path
-// from the box Prepare found.
+// Method auto on an animal that stays in place: why, and the box the tracked
+// GrabCut path starts from (Prepare finds them).
+struct InPlaceRoute {
+  std::string reason;
+  SilhouettePrompt box;
+};
+
+// The tracked GrabCut path from the route's box, reporting its progress
+// after the scan's share (0.4).
 Result<Silhouettes> ExtractInPlace(const std::string& input, const SilhouetteOptions& options,
-                                   const Plan& plan, const ProgressFn& progress) {
+                                   const InPlaceRoute& route, const ProgressFn& progress) {
   SilhouetteOptions tracked = options;
   tracked.method = SilhouetteMethod::kGrabCut;
-  tracked.prompt = plan.in_place_box;
-  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s,
-                           internal::ExtractFromFrameMasks(input, tracked, progress));
-  s.method_reason = plan.reason;
+  tracked.prompt = route.box;
+  ProgressFn rest;
+  if (progress)
+    rest = [&progress](double f, const std::string& label) { progress(0.4 + 0.6 * f, label); };
+  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, internal::ExtractFromFrameMasks(input, tracked, rest));
+  s.method_reason = route.reason;
   return s;
 }
 
@@ -179,12 +188,14 @@ void ChooseCrop(const SilhouetteOptions& options, Silhouettes* s) {
 
 }  // namespace internal
 
-Result<Silhouettes> ExtractSilhouettes(const std::string& input, const SilhouetteOptions& options,
-                                       const ProgressFn& progress) {
-  KEYANIM_RETURN_IF_ERROR(options.Validate());
-  // Tracked methods and given masks: frame_mask_silhouettes.h.
-  if (internal::UsesFrameMasks(options))
-    return internal::ExtractFromFrameMasks(input, options, progress);
+namespace {
+
+// The scan and segment passes of the background, pan and colour methods.
+// Method auto may instead find an animal that stays in place: then *route
+// is set and *out left empty, and every resource of the scan (the decoded
+// frames it kept, the open video) is released on return.
+Status ExtractClassic(const std::string& input, const SilhouetteOptions& options,
+                      const ProgressFn& progress, Silhouettes* out, InPlaceRoute* route) {
   Plan plan;
   plan.background_file = BackgroundFor(input, options);
   plan.background_read = ReadBackgroundAhead(plan.background_file);
@@ -198,8 +209,11 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   FrameSource* src = &prefetch;
   plan.lanes = internal::LaneCount(options.num_threads);
   KEYANIM_RETURN_IF_ERROR(Prepare(*src, options, &plan, progress));
-  if (!plan.in_place_box.empty()) return ExtractInPlace(input, options, plan, progress);
-  Silhouettes s;
+  if (!plan.in_place_box.empty()) {
+    *route = {std::move(plan.reason), plan.in_place_box};
+    return Status::Ok();
+  }
+  Silhouettes& s = *out;
   s.source = input, s.method = plan.segmenter->method();
   s.background = plan.segmenter->background_path();
   s.method_reason = std::move(plan.reason);
@@ -213,6 +227,21 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   plan = Plan();  // the cache and the mosaic are no longer needed
   internal::ChooseCrop(options, &s);
   CropAll(&boxes, lanes, &s);
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<Silhouettes> ExtractSilhouettes(const std::string& input, const SilhouetteOptions& options,
+                                       const ProgressFn& progress) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  // Tracked methods and given masks: frame_mask_silhouettes.h.
+  if (internal::UsesFrameMasks(options))
+    return internal::ExtractFromFrameMasks(input, options, progress);
+  Silhouettes s;
+  InPlaceRoute route;
+  KEYANIM_RETURN_IF_ERROR(ExtractClassic(input, options, progress, &s, &route));
+  if (!route.box.empty()) return ExtractInPlace(input, options, route, progress);
   internal::ReportProgress(progress, 1.0, "silhouettes");
   KEYANIM_RETURN_IF_ERROR(s.Validate());
   return s;

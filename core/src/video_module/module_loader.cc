@@ -45,8 +45,10 @@ Result<const VideoModuleApi*> OpenVideoModule(const std::string& path) {
   if (!fs::is_regular_file(path, ec))
     return FailedPrecondition("the video module " + path + " is missing");
   // RTLD_LOCAL: the module's OpenCV stays private to it. RTLD_NOW: a library
-  // it needs but cannot find is reported here, not at some later call.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // it needs but cannot find is reported here, not at some later call. The
+  // path is made absolute: dlopen searches the library path for a bare name.
+  const std::string absolute = fs::absolute(path, ec).string();
+  void* handle = dlopen(ec ? path.c_str() : absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = dlerror();
     return FailedPrecondition("the video module " + path +

@@ -44,17 +44,34 @@ TEST(VideoModuleLoader, LoadsTheBuiltModuleAndReadsThroughIt) {
 }
 
 TEST(VideoModuleLoader, ForwardersLoadTheModuleOnce) {
-  // No KEYANIM_VIDEO_MODULE in the test's environment: found beside the test
-  // or in the build tree.
-  ASSERT_EQ(std::getenv("KEYANIM_VIDEO_MODULE"), nullptr);
+  // Found beside the test or in the build tree, unless the environment says.
+  if (std::getenv("KEYANIM_VIDEO_MODULE") != nullptr)
+    GTEST_SKIP() << "KEYANIM_VIDEO_MODULE is set: the search order is not under test";
   Result<Image> bg = ReadImage(kClip + "/background.png", 3);
   ASSERT_TRUE(bg.ok()) << bg.status().message();
   EXPECT_EQ(bg->channels, 3);
   EXPECT_EQ(bg->width, 320);
+  Result<const VideoModuleApi*> first = VideoModule();
+  ASSERT_TRUE(first.ok()) << first.status().message();
   Result<std::string> path = LoadVideoModule();
   ASSERT_TRUE(path.ok()) << path.status().message();
   EXPECT_EQ(fs::path(*path).filename(), "libkeyanim_video.so");
   EXPECT_EQ(*path, LoadedVideoModulePath());
+  // Loaded once: every later call answers with the same table.
+  Result<const VideoModuleApi*> again = VideoModule();
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(*again, *first);
+}
+
+TEST(VideoModuleLoader, ARelativePathIsOpenedAsAFile) {
+  // A bare file name must not send dlopen searching the library path.
+  const fs::path module = KEYANIM_VIDEO_MODULE_BUILD_PATH;
+  const fs::path cwd = fs::current_path();
+  fs::current_path(module.parent_path());
+  Result<const VideoModuleApi*> api = OpenVideoModule(module.filename().string());
+  fs::current_path(cwd);
+  ASSERT_TRUE(api.ok()) << api.status().message();
+  EXPECT_EQ((*api)->version, kVideoModuleApiVersion);
 }
 
 TEST(VideoModuleLoader, RefusesAMissingFile) {

@@ -48,6 +48,16 @@ struct SilhouettesResult {
   Messages messages;
 };
 
+// What `silhouettes` and `run` both tell the user of a clip's silhouettes
+// (kInfo): the summary line ("silhouettes: N frames, method M, ... -> out"),
+// what auto picked and why, and the low-confidence warning.
+void AddSilhouetteMessages(const Silhouettes& s, const std::string& out, Messages* messages);
+
+// Creates `dir`/masks and returns the sink that writes each frame's full-frame
+// mask there as %04d.png (core's MaskFileName), as both commands lay it out.
+// IoError naming the folder when it cannot be created.
+Result<MaskSink> MaskFolderWriter(const std::string& dir);
+
 // The extraction's errors name the file and frame; nothing is left of a failed run.
 Result<SilhouettesResult> RunSilhouettes(const SilhouettesOptions& options,
                                          const ProgressFn& progress = {});

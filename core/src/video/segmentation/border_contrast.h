@@ -15,11 +15,17 @@ struct BorderContrastParams {
   double threshold = 28;           // Lab distance (OpenCV's 8-bit scaling) from the nearest
                                    // border colour above which a pixel is not background
   double max_hole_fraction = 0.5;  // holes filled, as CleanMask
+  // The mask is made on the frame shrunk by this integer factor (area
+  // averaging) and returned at that size: it only has to place a box, and a
+  // full-resolution k-means over 32 frames would cost more than the pan.
+  int downscale = 1;
 };
 
-// 255 where the BGR `frame`'s pixel is farther than params.threshold from
-// every border colour, cleaned to its largest component with holes filled
-// (CleanMask). Empty components give an all-zero mask.
+// 255 where the BGR `frame`'s pixel (of the frame shrunk by
+// params.downscale: ceil(width / downscale) x ceil(height / downscale)) is
+// farther than params.threshold from every border colour, cleaned to its
+// largest component with holes filled (CleanMask). An all-zero mask when
+// nothing stands out.
 Image BorderContrastMask(const Image& frame, const BorderContrastParams& params);
 
 }  // namespace keyanim::internal

@@ -15,25 +15,33 @@ namespace {
 
 // The Lab colours of the band `band` pixels wide along the frame's edges.
 cv::Mat BorderSamples(const cv::Mat& lab, int band) {
-  cv::Mat samples;
+  const int inner_w = std::max(0, lab.cols - 2 * band), inner_h = std::max(0, lab.rows - 2 * band);
+  cv::Mat samples(lab.rows * lab.cols - inner_w * inner_h, 3, CV_32F);
+  int n = 0;
   for (int y = 0; y < lab.rows; ++y)
     for (int x = 0; x < lab.cols; ++x) {
       if (y >= band && y < lab.rows - band && x >= band && x < lab.cols - band) continue;
       const cv::Vec3b p = lab.at<cv::Vec3b>(y, x);
-      samples.push_back(cv::Mat(cv::Matx13f(p[0], p[1], p[2])));
+      float* row = samples.ptr<float>(n++);
+      row[0] = p[0], row[1] = p[1], row[2] = p[2];
     }
-  return samples;
+  return samples.rowRange(0, n);
 }
 
 }  // namespace
 
 Image BorderContrastMask(const Image& frame, const BorderContrastParams& params) {
-  cv::Mat lab;
-  cv::cvtColor(View(frame), lab, cv::COLOR_BGR2Lab);
+  cv::Mat small = View(frame), lab;
+  if (params.downscale > 1)
+    cv::resize(small, small,
+               cv::Size((frame.width + params.downscale - 1) / params.downscale,
+                        (frame.height + params.downscale - 1) / params.downscale),
+               0, 0, cv::INTER_AREA);
+  cv::cvtColor(small, lab, cv::COLOR_BGR2Lab);
   const int band =
       std::max(2, static_cast<int>(params.band_fraction * std::min(lab.rows, lab.cols)));
   const cv::Mat samples = BorderSamples(lab, band);
-  Image mask = Image::Zeros(frame.width, frame.height, 1);
+  Image mask = Image::Zeros(lab.cols, lab.rows, 1);
   const int k = std::min(params.clusters, samples.rows);
   if (k < 1) return mask;
   cv::Mat labels, centres;

@@ -18,7 +18,7 @@ struct MaskTrack {
   // 1 channel, 255 = the animal.
   std::vector<Image> masks;
   // One per frame, 0..1; empty when the file records none (a folder written
-  // by core's WriteSilhouettes, e.g. `keyanim run`'s).
+  // before keyanim recorded it).
   std::vector<double> confidence;
   // Below this a frame is flagged: the threshold of the command's warning.
   double low_confidence = app::kLowSilhouetteConfidence;
