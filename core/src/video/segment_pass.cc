@@ -82,7 +82,7 @@ Status Record(FrameSource& src, int i, const SilhouetteOptions& options,
   const std::array<double, 2> camera = segmenter.Camera(i);
   out->frames.push_back(SilhouetteFrame{m.centroid_x, m.centroid_y, m.box_x, m.box_y, m.box_width,
                                         m.box_height, m.area, camera[0], camera[1]});
-  boxes->push_back(BoxMask{m.box_x, m.box_y, std::move(clean.box)});
+  boxes->push_back(BoxMask{m.box_x, m.box_y, RunLengthMask::Encode(clean.box)});
   return Status::Ok();
 }
 

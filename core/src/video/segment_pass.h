@@ -10,6 +10,7 @@
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/image.h"
 #include "keyanim/video/silhouettes.h"
+#include "video/mask/run_length_mask.h"
 #include "video/scan_pass.h"
 #include "video/segmentation/frame_segmenter.h"
 
@@ -22,10 +23,13 @@ namespace keyanim::internal {
 constexpr int kBatch = 16, kCachedBatch = 128;
 
 // A cleaned mask inside its bounding box, whose top-left frame pixel is (x,
-// y): what the crop needs, at a fraction of a full frame's memory.
+// y): what the crop needs. Every frame's waits for the clip's crop size, so
+// it is kept run-length encoded: a few bytes per row of the box instead of
+// the box's pixels, far less than the silhouette it becomes (the one part
+// of the result that has to grow with the clip).
 struct BoxMask {
   int x = 0, y = 0;
-  Image mask;
+  RunLengthMask mask;
 };
 
 // Segments every frame of the clip with `segmenter` on `lanes` threads:

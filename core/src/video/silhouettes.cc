@@ -109,7 +109,6 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
   return Status::Ok();
 }
 
-
 // Every frame's silhouette: its box mask cropped around its centroid at the
 // clip's crop size, on `lanes` threads. Frees the box masks.
 void CropAll(std::vector<internal::BoxMask>* boxes, int lanes, Silhouettes* s) {
@@ -118,9 +117,10 @@ void CropAll(std::vector<internal::BoxMask>* boxes, int lanes, Silhouettes* s) {
     for (size_t i = l; i < boxes->size(); i += lanes) {
       const SilhouetteFrame& f = s->frames[i];
       internal::BoxMask& b = (*boxes)[i];
-      s->images[i] = CropSilhouette(b.mask, f.centroid_x - b.x, f.centroid_y - b.y, s->crop_width,
-                                    s->crop_height, s->width, s->height, s->blur_sigma);
-      b.mask = Image();
+      s->images[i] =
+          CropSilhouette(b.mask.Decode(), f.centroid_x - b.x, f.centroid_y - b.y, s->crop_width,
+                         s->crop_height, s->width, s->height, s->blur_sigma);
+      b.mask = internal::RunLengthMask();
     }
   });
 }
