@@ -56,6 +56,9 @@ TEST(RunLengthMask, KeepsOtherValuesRaw) {
   const RunLengthMask r = RunLengthMask::Encode(grey);
   ExpectSame(r.Decode(), grey);
   EXPECT_GE(r.bytes(), grey.data.size());
+  Image late = testing::RectMask(9, 6, 2, 1, 4, 3);
+  late.at(6, 1) = 7;  // right after a run of 255
+  ExpectSame(RunLengthMask::Encode(late).Decode(), late);
   std::mt19937 rng(5);
   const Image bgr = testing::RandomImage(8, 4, &rng);  // three channels
   ExpectSame(RunLengthMask::Encode(bgr).Decode(), bgr);

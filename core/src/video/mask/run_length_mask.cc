@@ -2,6 +2,7 @@
 #include "video/mask/run_length_mask.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace keyanim::internal {
 
@@ -9,21 +10,28 @@ RunLengthMask RunLengthMask::Encode(const Image& mask) {
   RunLengthMask r;
   r.width_ = mask.width, r.height_ = mask.height;
   const size_t n = mask.data.size();
-  // A mask that is not 0 / 255 (or not one channel), or whose raster
-  // positions do not fit 32 bits, is kept raw.
-  const bool binary =
-      mask.channels == 1 && n <= UINT32_MAX &&
-      std::all_of(mask.data.begin(), mask.data.end(), [](uint8_t v) { return v == 0 || v == 255; });
+  const uint8_t* p = mask.data.data();
+  // One pass, 8 bytes at a time through the runs (every frame's mask is
+  // encoded on the thread that records the frames, so it must stay cheap).
+  bool binary = mask.channels == 1 && n <= UINT32_MAX;
+  uint8_t value = 0;
+  uint64_t word_of_value = 0;
+  for (size_t i = 0; binary && i < n;) {
+    for (uint64_t w; i + 8 <= n; i += 8) {
+      std::memcpy(&w, p + i, 8);
+      if (w != word_of_value) break;
+    }
+    while (i < n && p[i] == value) ++i;
+    if (i == n) break;
+    binary = p[i] == 255 - value;  // 0 <-> 255; anything else is kept raw
+    r.changes_.push_back(static_cast<uint32_t>(i));
+    value = p[i], word_of_value = ~word_of_value;
+  }
   if (!binary) {
+    r.changes_ = {};
     r.raw_ = mask;
     return r;
   }
-  uint8_t value = 0;
-  for (size_t i = 0; i < n; ++i)
-    if (mask.data[i] != value) {
-      r.changes_.push_back(static_cast<uint32_t>(i));
-      value = mask.data[i];
-    }
   r.changes_.shrink_to_fit();
   return r;
 }
