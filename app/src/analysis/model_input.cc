@@ -13,9 +13,17 @@ ModelInput ModelInputOf(const AnalysisModel& model, bool fourier) {
   return in;
 }
 
-AnalysisOptions KeyModelAnalysisOptions() {
+AnalysisOptions KeyModelAnalysisOptions(int num_frames) {
   AnalysisOptions options;
   // The key model uses the leading nc (linear) or nc - 1 (affine) components.
+  if (num_frames > kDensePcaMaxFrames) {
+    // Every component of a long clip would be min(n, p) of them: the partial
+    // solver's Lanczos run grows to a full decomposition (over a minute at
+    // 10,000 frames instead of ~3 s) and the trajectories to a second n x p
+    // matrix. The energy cut, but never fewer than the solver's first try.
+    options.pca.min_components = kPartialComponents;
+    return options;
+  }
   options.pca.energy_fraction = 1.0;
   return options;
 }
@@ -36,8 +44,9 @@ Result<ModelInput> LoadModelInput(const std::string& model_path, bool fourier) {
 Result<ModelInput> ModelInputFromSilhouettes(const Silhouettes& s, bool fourier,
                                              AnalysisModel* model_out) {
   if (s.size() < 2) return FailedPrecondition(s.source + ": fewer than 2 silhouettes");
-  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, AnalyzeFrames(SilhouetteMatrix(s), s.width,
-                                                              s.height, KeyModelAnalysisOptions()));
+  KEYANIM_ASSIGN_OR_RETURN(
+      AnalysisModel model,
+      AnalyzeFrames(SilhouetteMatrix(s), s.width, s.height, KeyModelAnalysisOptions(s.size())));
   ModelInput in = ModelInputOf(model, fourier);
   if (model_out) *model_out = std::move(model);
   return in;

@@ -26,9 +26,13 @@ struct ModelInput {
 // else the raw ones (AnalysisModel::KeyProjections).
 ModelInput ModelInputOf(const AnalysisModel& model, bool fourier);
 
-// Analysis options for the key model: every non-degenerate component kept,
-// so any key count works whatever the energy cut.
-AnalysisOptions KeyModelAnalysisOptions();
+// Analysis options for the key model of a clip of `num_frames` frames (0:
+// unknown): every non-degenerate component kept, so any key count works
+// whatever the energy cut; past kDensePcaMaxFrames frames (the partial PCA)
+// the usual energy cut (AnalysisOptions' default) with at least
+// kPartialComponents components, so up to that many keys (one more for the
+// affine variant) always work.
+AnalysisOptions KeyModelAnalysisOptions(int num_frames = 0);
 
 // `model_path`: a model file (keyanim analyze) or a silhouettes folder
 // (keyanim silhouettes --out DIR), analysed with KeyModelAnalysisOptions().
