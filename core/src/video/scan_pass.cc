@@ -38,6 +38,14 @@ void FrameCache::Add(const SharedFrame& f) {
   frames.push_back(f);
 }
 
+void FrameCache::Expect(int64_t frames, int64_t frame_bytes) {
+  if (frames > 0 && frame_bytes > 0 && frames > (budget - bytes) / frame_bytes) {
+    complete = false;
+    this->frames.clear();
+    this->frames.shrink_to_fit();
+  }
+}
+
 Status ScanClip(FrameSource& src, bool track, FrameSampler* sampler, FrameCache* cache,
                 std::vector<Offset>* offsets, const ProgressFn& progress, double share) {
   Image frame;

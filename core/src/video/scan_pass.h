@@ -47,6 +47,10 @@ struct FrameCache {
   std::vector<SharedFrame> frames;
   // Keeps `f` while the budget allows; past it, drops every frame kept.
   void Add(const SharedFrame& f);
+  // Gives up before the first frame when `frames` frames of `frame_bytes`
+  // each (the container's count; <= 0: unknown) exceed the budget: filling
+  // it only to drop it would make a long clip's peak memory the budget's.
+  void Expect(int64_t frames, int64_t frame_bytes);
 };
 
 // Reads `src` to its end: each frame into `sampler` and `cache`, and with

@@ -94,6 +94,7 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
     return Status::Ok();
   }
   const bool track = m != SilhouetteMethod::kBackground;
+  plan->cache.Expect(src.frame_count_hint(), int64_t{3} * src.width() * src.height());
   internal::FrameSampler sampler(options.background_samples);
   std::vector<internal::Offset> offsets;
   KEYANIM_RETURN_IF_ERROR(

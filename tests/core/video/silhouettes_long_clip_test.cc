@@ -87,6 +87,26 @@ TEST(LongClip, LoopedSyntheticClipRepeatsTheShortClip) {
   ExpectLoopOf(*a, *b);
 }
 
+// A clip longer than the frame cache (here made so by a tiny budget) is
+// decoded twice instead of cached: the same result, frame for frame.
+TEST(LongClip, ClipBeyondTheFrameCacheGivesTheCachedResult) {
+  const std::vector<Image> frames = SyntheticFrames(160, 90);
+  const std::string root = testing::TempDir("uncached");
+  const std::string dir = root + "/frames";
+  fs::create_directories(dir);
+  for (int i = 0; i < 24; ++i) ASSERT_TRUE(WriteImage(FramePath(dir, i), frames[i % 8]).ok());
+  SilhouetteOptions cached, uncached;
+  uncached.frame_cache_bytes = 23 * 160 * 90 * 3;  // one frame short
+  const Result<Silhouettes> a = ExtractSilhouettes(dir, cached);
+  const Result<Silhouettes> b = ExtractSilhouettes(dir, uncached);
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  EXPECT_EQ(a->method, SilhouetteMethod::kBackground);  // the median of the clip
+  EXPECT_EQ(a->background, "");
+  ASSERT_EQ(b->size(), 24);
+  ExpectLoopOf(*a, *b);  // same length: frame i against frame i
+}
+
 TEST(LongClip, LoopedSharedClipRepeatsTheShortClip) {
   KEYANIM_REQUIRE_DATA("clips/horse_breed_gallop_static/clip.mp4");
   const std::string clip = testing::DataPath("clips/horse_breed_gallop_static");
