@@ -12,6 +12,7 @@
 #include "keyanim/video/segmentation.h"
 #include "saliency_cache.h"
 #include "segmenters.h"
+#include "video/mask/run_length_mask.h"
 
 namespace keyanim::internal {
 
@@ -69,8 +70,54 @@ Result<std::vector<TrackedMask>> Track(const std::string& input, const Silhouett
   return TrackAnimal(frames, *seg, params, progress);
 }
 
-Result<std::vector<TrackedMask>> Import(const SilhouetteOptions& o, FrameSource& src) {
-  std::vector<TrackedMask> out;
+// Each frame's mask, in frame order, as it is made: measured and kept run-length
+// encoded until the crop size is known, so an imported clip never holds its
+// full-frame masks (57.6 KB a frame at 320 x 180) all at once.
+class MaskKeeper {
+ public:
+  MaskKeeper(const FrameSource& src, const SilhouetteOptions& o, Silhouettes* s)
+      : src_(src), o_(o), s_(s) {
+    min_area_ = std::max<int64_t>(
+        1, static_cast<int64_t>(std::ceil(o.min_area_fraction * src.width() * src.height())));
+  }
+
+  Status Add(const Image& mask, double confidence) {
+    const int i = static_cast<int>(kept_.size());
+    const MaskMoments m = ComputeMaskMoments(mask);
+    if (m.area < min_area_)
+      return FailedPrecondition(src_.FrameName(i) + ": no animal found (mask of " +
+                                std::to_string(m.area) + " px, need " + std::to_string(min_area_) +
+                                ")");
+    if (o_.on_mask) KEYANIM_RETURN_IF_ERROR(o_.on_mask(i, mask));
+    s_->frames.push_back(SilhouetteFrame{m.centroid_x, m.centroid_y, m.box_x, m.box_y, m.box_width,
+                                         m.box_height, m.area, 0, 0, confidence});
+    kept_.push_back(RunLengthMask::Encode(mask));
+    return Status::Ok();
+  }
+
+  int size() const { return static_cast<int>(kept_.size()); }
+
+  // Every frame's silhouette at the clip's crop size; frees the kept masks.
+  void CropAll() {
+    ChooseCrop(o_, s_);
+    for (size_t i = 0; i < kept_.size(); ++i) {
+      const SilhouetteFrame& f = s_->frames[i];
+      s_->images.push_back(CropSilhouette(kept_[i].Decode(), f.centroid_x, f.centroid_y,
+                                          s_->crop_width, s_->crop_height, s_->width, s_->height,
+                                          s_->blur_sigma));
+      kept_[i] = RunLengthMask();
+    }
+  }
+
+ private:
+  const FrameSource& src_;
+  const SilhouetteOptions& o_;
+  Silhouettes* s_;
+  int64_t min_area_ = 1;
+  std::vector<RunLengthMask> kept_;
+};
+
+Status Import(const SilhouetteOptions& o, FrameSource& src, MaskKeeper* keeper) {
   const int hint = src.frame_count_hint();
   for (int i = 0;; ++i) {
     const std::string file = MaskFileName(o.masks_dir, i);
@@ -80,12 +127,11 @@ Result<std::vector<TrackedMask>> Import(const SilhouetteOptions& o, FrameSource&
       return InvalidArgument(file + ": mask is " + std::to_string(m.width) + "x" +
                              std::to_string(m.height) + ", frames are " +
                              std::to_string(src.width()) + "x" + std::to_string(src.height()));
-    out.push_back(TrackedMask{std::move(m), 1.0});
+    KEYANIM_RETURN_IF_ERROR(keeper->Add(m, 1.0));
   }
-  if (out.empty()) return NotFound(MaskFileName(o.masks_dir, 0) + ": no such mask file");
-  return out;
+  if (keeper->size() == 0) return NotFound(MaskFileName(o.masks_dir, 0) + ": no such mask file");
+  return Status::Ok();
 }
-
 
 }  // namespace
 
@@ -98,39 +144,23 @@ Result<Silhouettes> ExtractFromFrameMasks(const std::string& input,
                                           const SilhouetteOptions& options,
                                           const ProgressFn& progress) {
   KEYANIM_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> src, FrameSource::Open(input));
-  std::vector<TrackedMask> masks;
-  if (!options.masks_dir.empty()) {
-    KEYANIM_ASSIGN_OR_RETURN(masks, Import(options, *src));
-  } else {
-    KEYANIM_ASSIGN_OR_RETURN(masks, Track(input, options, *src, progress));
-  }
   Silhouettes s;
   s.source = input;
   s.method = options.masks_dir.empty() ? options.method : SilhouetteMethod::kMasks;
   s.width = options.width, s.height = options.height, s.blur_sigma = options.blur_sigma;
   s.frame_width = src->width(), s.frame_height = src->height();
-  const int64_t min_area = std::max<int64_t>(
-      1,
-      static_cast<int64_t>(std::ceil(options.min_area_fraction * s.frame_width * s.frame_height)));
-  for (size_t i = 0; i < masks.size(); ++i) {
-    const MaskMoments m = ComputeMaskMoments(masks[i].mask);
-    if (m.area < min_area)
-      return FailedPrecondition(src->FrameName(static_cast<int>(i)) +
-                                ": no animal found (mask of " + std::to_string(m.area) +
-                                " px, need " + std::to_string(min_area) + ")");
-    if (options.on_mask)
-      KEYANIM_RETURN_IF_ERROR(options.on_mask(static_cast<int>(i), masks[i].mask));
-    SilhouetteFrame f{m.centroid_x, m.centroid_y, m.box_x, m.box_y, m.box_width,
-                      m.box_height, m.area,       0,       0,       masks[i].confidence};
-    s.frames.push_back(f);
+  MaskKeeper keeper(*src, options, &s);
+  if (!options.masks_dir.empty()) {
+    KEYANIM_RETURN_IF_ERROR(Import(options, *src, &keeper));
+  } else {
+    // The tracker holds the whole clip anyway; its masks go as they are kept.
+    KEYANIM_ASSIGN_OR_RETURN(std::vector<TrackedMask> masks, Track(input, options, *src, progress));
+    for (TrackedMask& m : masks) {
+      KEYANIM_RETURN_IF_ERROR(keeper.Add(m.mask, m.confidence));
+      m.mask = Image();
+    }
   }
-  ChooseCrop(options, &s);
-  for (size_t i = 0; i < masks.size(); ++i) {
-    const SilhouetteFrame& f = s.frames[i];
-    s.images.push_back(CropSilhouette(masks[i].mask, f.centroid_x, f.centroid_y, s.crop_width,
-                                      s.crop_height, s.width, s.height, s.blur_sigma));
-    masks[i].mask = Image();
-  }
+  keeper.CropAll();
   if (progress) progress(1.0, "silhouettes");
   KEYANIM_RETURN_IF_ERROR(s.Validate());
   return s;
