@@ -85,7 +85,8 @@ struct SilhouetteOptions {
   // kAuto: a camera moving more than this many pixels over the clip is a pan.
   double pan_min_motion_px = 2.0;
   // Two-pass methods (median, pan) keep decoded frames up to this many bytes
-  // instead of decoding twice; longer clips are re-opened and decoded again.
+  // instead of decoding twice; longer clips are re-opened and decoded again
+  // (one whose container announces more frames than fit is not cached at all).
   int64_t frame_cache_bytes = int64_t{256} << 20;
   // Threads segmenting frames (and building the mosaic), besides the one
   // decoding ahead. 0: one per core. The result does not depend on it.
