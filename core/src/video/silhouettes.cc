@@ -110,6 +110,7 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
   return Status::Ok();
 }
 
+
 // Every frame's silhouette: its box mask cropped around its centroid at the
 // clip's crop size, on `lanes` threads. Frees the box masks.
 void CropAll(std::vector<internal::BoxMask>* boxes, int lanes, Silhouettes* s) {
