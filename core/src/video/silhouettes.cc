@@ -102,6 +102,7 @@ Status Prepare(FrameSource& src, const SilhouetteOptions& options, Plan* plan,
     return Status::Ok();
   }
   const bool track = m != SilhouetteMethod::kBackground;
+  plan->cache.Expect(src.frame_count_hint(), int64_t{3} * src.width() * src.height());
   internal::FrameSampler sampler(options.background_samples);
   std::vector<internal::Offset> offsets;
   KEYANIM_RETURN_IF_ERROR(
@@ -158,9 +159,10 @@ void CropAll(std::vector<internal::BoxMask>* boxes, int lanes, Silhouettes* s) {
     for (size_t i = l; i < boxes->size(); i += lanes) {
       const SilhouetteFrame& f = s->frames[i];
       internal::BoxMask& b = (*boxes)[i];
-      s->images[i] = CropSilhouette(b.mask, f.centroid_x - b.x, f.centroid_y - b.y, s->crop_width,
-                                    s->crop_height, s->width, s->height, s->blur_sigma);
-      b.mask = Image();
+      s->images[i] =
+          CropSilhouette(b.mask.Decode(), f.centroid_x - b.x, f.centroid_y - b.y, s->crop_width,
+                         s->crop_height, s->width, s->height, s->blur_sigma);
+      b.mask = internal::RunLengthMask();
     }
   });
 }
