@@ -63,3 +63,17 @@ add_test(NAME cli_silhouettes_auto_treadmill_without_background
 set_tests_properties(cli_silhouettes_auto_treadmill_without_background PROPERTIES
   SKIP_RETURN_CODE 77
   PASS_REGULAR_EXPRESSION "auto picked grabcut: fixed camera, no background image, and the animal stays in place.*mean IoU 0\\.(8[5-9]|9[0-9])[0-9]* over 86 frames")
+
+# A prompt with method auto: GrabCut from it (0.87 measured with this box).
+add_test(NAME cli_silhouettes_auto_with_prompt
+  COMMAND ${KEYANIM_EXE} silhouettes ${_sil_clip}/clip.mp4 --out ${_sil_tmp}/auto_prompt
+          --box 70,40,180,110 --truth ${_sil_clip}/masks)
+set_tests_properties(cli_silhouettes_auto_with_prompt PROPERTIES PASS_REGULAR_EXPRESSION
+  "auto picked grabcut: a prompt was given \\(box 70,40,180,110 on frame 0\\): grabcut from it\n.*mean IoU 0\\.(8[5-9]|9[0-9])[0-9]* over 12 frames")
+# A method that cannot use a prompt refuses it instead of ignoring it.
+add_test(NAME cli_silhouettes_prompt_refused
+  COMMAND ${CMAKE_COMMAND} -DEXE=${KEYANIM_EXE}
+          "-DARGS=silhouettes;${_sil_clip}/clip.mp4;--out;${_sil_tmp}/refused;--method;background;--point;100,80"
+          "-DEXPECT=silhouettes: silhouette options: a prompt \\(box or point\\) is for the methods auto, grabcut and learned; method background does not use one"
+          -DNEVER=${_sil_tmp}/refused
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/expect_error.cmake)

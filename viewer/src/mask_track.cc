@@ -1,10 +1,10 @@
 #include "keyanim/viewer/mask_track.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "keyanim/base/file_util.h"
+#include "keyanim/video/mask_import.h"
 
 namespace keyanim::viewer {
 namespace {
@@ -62,9 +62,7 @@ Result<MaskTrack> ReadMaskTrack(const std::string& dir) {
   t.confidence = record.confidence;
   t.masks.reserve(record.count);
   for (int i = 0; i < record.count; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "%04d.png", i);
-    const std::string path = (masks / name).string();
+    const std::string path = MaskFileName(masks.string(), i);
     if (!fs::exists(path, ec)) return DataLoss(path + ": missing (one mask per frame)");
     KEYANIM_ASSIGN_OR_RETURN(Image mask, ReadImage(path, 1));
     if (mask.width != record.frame_width || mask.height != record.frame_height)

@@ -105,7 +105,7 @@ Status Suggest(const KeysOptions& o, const Eigen::MatrixXd& p, const std::vector
                json* out, std::string* text, KeysResult* result) {
   Result<NextKeySuggestion> s = SuggestNextKeyFor(p, keys, o.estimator, o.variant);
   if (!s.ok()) return s.status().WithContext(BaseName(o.model));
-  const std::vector<int> order = FramesToCheck(*s, static_cast<int>(keys.size()));
+  const std::vector<int> order = FramesToCheck(*s, keys);
   const bool fallback = s->used != EstimatorOf(o.estimator, o.variant);
   const std::string estimator = WeightsName(o.estimator, o.variant);
   (*out)["suggest"] = {{"frame", s->frame},
@@ -142,10 +142,24 @@ Status KeysOptions::Validate() const {
   if (max_count < 1) return InvalidArgument("keys: --max-count must be at least 1");
   if (!current.empty() && !suggest)
     return InvalidArgument("keys: --keys (the current keys) goes with --suggest");
+  if (estimator != WeightSource::kKeyModel && !suggest)
+    return InvalidArgument(
+        "keys: --estimator goes with --suggest (the criteria choose keys "
+        "without weights)");
   return Status::Ok();
 }
 
 namespace {
+
+// The reference poses (--reference), one row per model frame; empty without.
+Result<Eigen::MatrixXd> LoadReference(const KeysOptions& o, int num_frames) {
+  if (o.reference.empty()) return Eigen::MatrixXd();
+  KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd ref, LoadPoseMatrixCsv(o.reference));
+  if (ref.rows() != num_frames)
+    return InvalidArgument(o.reference + ": " + std::to_string(ref.rows()) +
+                           " pose rows, the model has " + std::to_string(num_frames) + " frames");
+  return ref;
+}
 
 Result<std::string> KeysText(const KeysOptions& o, KeysResult* result) {
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, LoadAnalysisModel(o.model));
@@ -163,14 +177,7 @@ Result<std::string> KeysText(const KeysOptions& o, KeysResult* result) {
   if (o.stats && o.reference.empty())
     return InvalidArgument("keys: --stats needs --reference POSES");
   const Eigen::MatrixXd& p = model.KeyProjections(filtered);
-  Eigen::MatrixXd ref;
-  if (!o.reference.empty()) {
-    KEYANIM_ASSIGN_OR_RETURN(ref, LoadPoseMatrixCsv(o.reference));
-    if (ref.rows() != model.num_frames)
-      return InvalidArgument(o.reference + ": " + std::to_string(ref.rows()) +
-                             " pose rows, the model has " + std::to_string(model.num_frames) +
-                             " frames");
-  }
+  KEYANIM_ASSIGN_OR_RETURN(const Eigen::MatrixXd ref, LoadReference(o, model.num_frames));
   KeyModelOptions km;
   km.variant = variant;
   Result<Chosen> chosen = Choose(o, p, ref, km);

@@ -24,13 +24,20 @@ Result<NextKeySuggestion> SuggestNextKeyFor(const Eigen::MatrixXd& projections,
   return SuggestNextKey(projections, keys, o);
 }
 
-std::vector<int> FramesToCheck(const NextKeySuggestion& s, int num_keys, int count) {
+std::vector<int> FramesToCheck(const NextKeySuggestion& s, const std::vector<int>& keys,
+                               int count) {
   const int n = static_cast<int>(s.residual.size());
-  std::vector<int> order(n);
-  for (int f = 0; f < n; ++f) order[f] = f;
+  std::vector<char> is_key(n, 0);
+  for (int k : keys)
+    if (k >= 0 && k < n) is_key[k] = 1;
+  // Keys are left out by name, not by their residual: a solved key row is
+  // zero only up to rounding, and a held frame can tie it.
+  std::vector<int> order;
+  for (int f = 0; f < n; ++f)
+    if (!is_key[f]) order.push_back(f);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return s.residual[a] > s.residual[b]; });
-  order.resize(std::max(0, std::min(count, n - num_keys)));
+  if (static_cast<int>(order.size()) > count) order.resize(std::max(0, count));
   return order;
 }
 

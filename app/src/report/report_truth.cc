@@ -33,8 +33,14 @@ void ApplyRunRecord(ReportOptions* o) {
   // The type first: value() would throw on a "format" that is not a string.
   if (j.is_discarded() || !j.is_object() || !j.contains("format") || j["format"] != "keyanim.run")
     return;
+  // The record only fills in what the user left out: a field of another type
+  // (a damaged file) counts as absent, never as an exception.
+  auto text_field = [&j](const char* key) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+  };
   auto path = [&](const char* key) {
-    const std::string v = j.value(key, std::string());
+    const std::string v = text_field(key);
     return v.empty() || fs::path(v).is_absolute() ? v : (folder / v).string();
   };
   const std::string poses = path("poses");
@@ -42,9 +48,10 @@ void ApplyRunRecord(ReportOptions* o) {
   if (o->frame_map.empty() && o->truth == poses) o->frame_map = path("frame_map");
   if (o->rig.empty()) o->rig = path("rig");
   if (!o->variant)
-    if (Result<KeyModelVariant> v = ParseKeyModelVariant(j.value("variant", std::string())); v.ok())
+    if (Result<KeyModelVariant> v = ParseKeyModelVariant(text_field("variant")); v.ok())
       o->variant = *v;
-  o->fourier = o->fourier || j.value("fourier", false);
+  const auto fourier = j.find("fourier");
+  o->fourier = o->fourier || (fourier != j.end() && fourier->is_boolean() && fourier->get<bool>());
   if (o->params.empty() && fs::is_regular_file(folder / "animation.params.json", ec) &&
       !poses.empty())
     o->params = (folder / "animation.params.json").string();

@@ -179,7 +179,7 @@ void AddFramesToCheck(const RunOptions& o, const ModelInput& model, const std::v
   Result<NextKeySuggestion> s =
       SuggestNextKeyFor(model.projections, keys, o.fit.estimator, o.fit.variant);
   if (!s.ok()) return;
-  r->frames_to_check = FramesToCheck(*s, static_cast<int>(keys.size()));
+  r->frames_to_check = FramesToCheck(*s, keys);
   r->suggested_key = s->frame;
   r->messages.Info(
       Sprintf("frames to check (%s weights, largest silhouette residual): %s; one "

@@ -8,11 +8,11 @@
 #include "crop_size.h"
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/mask_import.h"
-#include "video/saliency_model.h"
 #include "keyanim/video/segmentation.h"
 #include "saliency_cache.h"
 #include "segmenters.h"
 #include "video/mask/run_length_mask.h"
+#include "video/saliency_model.h"
 
 namespace keyanim::internal {
 
@@ -48,10 +48,10 @@ Result<std::vector<TrackedMask>> Track(const std::string& input, const Silhouett
   std::error_code ec;
   if (learned && !std::filesystem::is_regular_file(model_path, ec))
     return NotFound(model_path + ": no learned model; run scripts/setup_learned.sh");
-  KEYANIM_RETURN_IF_ERROR(o.prompt.Check(src.width(), src.height(), -1));
+  KEYANIM_RETURN_IF_ERROR(o.prompt.Check(src.width(), src.height(), -1).WithContext(input));
   KEYANIM_ASSIGN_OR_RETURN(std::vector<Image> frames, DecodeAll(src));
-  KEYANIM_RETURN_IF_ERROR(
-      o.prompt.Check(src.width(), src.height(), static_cast<int>(frames.size())));
+  KEYANIM_RETURN_IF_ERROR(o.prompt.Check(src.width(), src.height(), static_cast<int>(frames.size()))
+                              .WithContext(input));
   TrackParams params;
   params.prompt = o.prompt;
   params.max_hole_fraction = o.max_hole_fraction;

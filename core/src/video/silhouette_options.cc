@@ -60,6 +60,12 @@ Status SilhouetteOptions::Validate() const {
     return bad("learned size must be a multiple of 64 in 64..1024");
   if (method == SilhouetteMethod::kPan && !background_path.empty())
     return bad("a background image cannot be used with the pan method");
+  // The subtraction and colour methods keep the largest moving region of
+  // each frame on its own: a prompt would be silently ignored there.
+  if (!prompt.empty() && (method == SilhouetteMethod::kBackground ||
+                          method == SilhouetteMethod::kPan || method == SilhouetteMethod::kColor))
+    return bad("a prompt (box or point) is for the methods auto, grabcut and learned; method " +
+               MethodName(method) + " does not use one");
   return Status::Ok();
 }
 

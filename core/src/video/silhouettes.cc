@@ -137,15 +137,18 @@ struct InPlaceRoute {
 };
 
 // The tracked GrabCut path from the route's box, reporting its progress
-// after the scan's share (0.4).
+// from `start` (the share a scan already took) to 1.
 Result<Silhouettes> ExtractInPlace(const std::string& input, const SilhouetteOptions& options,
-                                   const InPlaceRoute& route, const ProgressFn& progress) {
+                                   const InPlaceRoute& route, double start,
+                                   const ProgressFn& progress) {
   SilhouetteOptions tracked = options;
   tracked.method = SilhouetteMethod::kGrabCut;
   tracked.prompt = route.box;
   ProgressFn rest;
   if (progress)
-    rest = [&progress](double f, const std::string& label) { progress(0.4 + 0.6 * f, label); };
+    rest = [&progress, start](double f, const std::string& label) {
+      progress(start + (1 - start) * f, label);
+    };
   KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, internal::ExtractFromFrameMasks(input, tracked, rest));
   s.method_reason = route.reason;
   return s;
@@ -240,10 +243,24 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   // Tracked methods and given masks: frame_mask_silhouettes.h.
   if (internal::UsesFrameMasks(options))
     return internal::ExtractFromFrameMasks(input, options, progress);
+  // Method auto with the user's prompt: the prompt says where the animal is,
+  // which is what the tracked path needs and the others cannot use.
+  if (!options.prompt.empty()) {
+    const SilhouettePrompt& p = options.prompt;
+    const std::string where = p.kind == SilhouettePrompt::Kind::kBox
+                                  ? "box " + std::to_string(p.x) + "," + std::to_string(p.y) + "," +
+                                        std::to_string(p.width) + "," + std::to_string(p.height)
+                                  : "point " + std::to_string(p.x) + "," + std::to_string(p.y);
+    return ExtractInPlace(input, options,
+                          {"a prompt was given (" + where + " on frame " + std::to_string(p.frame) +
+                               "): grabcut from it",
+                           p},
+                          0.0, progress);
+  }
   Silhouettes s;
   InPlaceRoute route;
   KEYANIM_RETURN_IF_ERROR(ExtractClassic(input, options, progress, &s, &route));
-  if (!route.box.empty()) return ExtractInPlace(input, options, route, progress);
+  if (!route.box.empty()) return ExtractInPlace(input, options, route, 0.4, progress);
   internal::ReportProgress(progress, 1.0, "silhouettes");
   KEYANIM_RETURN_IF_ERROR(s.Validate());
   return s;

@@ -49,9 +49,9 @@ template <class O>
 auto SegmentationHintFlags(app::SegmentationHints O::*hints) {
   using H = app::SegmentationHints;
   return [=](OptionsBinder<O>& b) {
-    b.Flag("box", hints, &H::box, "The animal's box X,Y,W,H on the prompt frame (learned, grabcut)")
+    b.Flag("box", hints, &H::box, "The animal's box X,Y,W,H on the prompt frame (auto, grabcut, learned)")
         .Flag("point", hints, &H::point,
-              "A pixel X,Y of the animal on the prompt frame (learned, grabcut)")
+              "A pixel X,Y of the animal on the prompt frame (auto, grabcut, learned)")
         .Flag("prompt-frame", hints, &H::prompt_frame, "Frame of --box / --point", kShowDefault)
         .Flag("masks", hints, &H::masks,
               "Folder of your masks %04d.png (0/255, palette or alpha; method masks): no "

@@ -95,7 +95,11 @@ TEST(LongClip, ClipBeyondTheFrameCacheGivesTheCachedResult) {
   const std::string dir = root + "/frames";
   fs::create_directories(dir);
   for (int i = 0; i < 24; ++i) ASSERT_TRUE(WriteImage(FramePath(dir, i), frames[i % 8]).ok());
+  // The median path, which is the one that caches: auto would take the slow
+  // ellipse (it covers its middle pixels in over half the frames) for an
+  // animal that stays in place.
   SilhouetteOptions cached, uncached;
+  cached.method = uncached.method = SilhouetteMethod::kBackground;
   uncached.frame_cache_bytes = 23 * 160 * 90 * 3;  // one frame short
   const Result<Silhouettes> a = ExtractSilhouettes(dir, cached);
   const Result<Silhouettes> b = ExtractSilhouettes(dir, uncached);

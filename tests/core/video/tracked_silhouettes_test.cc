@@ -112,13 +112,23 @@ TEST(TrackedSilhouettes, PromptOutsideTheFrameIsRejected) {
   SilhouetteOptions o;
   o.method = SilhouetteMethod::kGrabCut;
   o.prompt = {SilhouettePrompt::Kind::kBox, 800, 400, 100, 100, 0};
-  Result<Silhouettes> s = ExtractSilhouettes(FirstFrames("davis_dog"), o);
+  const std::string clip = FirstFrames("davis_dog");
+  Result<Silhouettes> s = ExtractSilhouettes(clip, o);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.status().message(), "prompt box 800,400,100,100 is not inside the 854x480 frame");
+  EXPECT_EQ(s.status().message(),
+            clip + ": prompt box 800,400,100,100 is not inside the 854x480 frame");
   o.prompt = {SilhouettePrompt::Kind::kPoint, 10, 10, 0, 0, kFrames};
-  s = ExtractSilhouettes(FirstFrames("davis_dog"), o);
+  s = ExtractSilhouettes(clip, o);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.status().message(), "prompt frame 12 is not in the clip (12 frames)");
+  EXPECT_EQ(s.status().message(), clip + ": prompt frame 12 is not in the clip (12 frames)");
+  // The subtraction methods keep the largest moving region on their own: a
+  // prompt there is refused, not ignored.
+  o.method = SilhouetteMethod::kPan;
+  s = ExtractSilhouettes(clip, o);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().message(),
+            "silhouette options: a prompt (box or point) is for the methods auto, grabcut and "
+            "learned; method pan does not use one");
 }
 
 }  // namespace

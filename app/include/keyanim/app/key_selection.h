@@ -40,7 +40,7 @@ struct KeysOptions {
   std::vector<int> current;
   WeightSource estimator = WeightSource::kKeyModel;
   // InvalidArgument: no model, stats without reference, max_count < 1,
-  // current keys without suggest.
+  // current keys or another estimator without suggest.
   Status Validate() const;
 };
 

@@ -22,7 +22,8 @@ Result<NextKeySuggestion> SuggestNextKeyFor(const Eigen::MatrixXd& projections,
                                             KeyModelVariant variant);
 
 // The `count` frames of largest residual, largest first (ties: the earlier
-// frame), never a key (their residual is 0 and they come last).
-std::vector<int> FramesToCheck(const NextKeySuggestion& s, int num_keys, int count = 5);
+// frame), never one of `keys`.
+std::vector<int> FramesToCheck(const NextKeySuggestion& s, const std::vector<int>& keys,
+                               int count = 5);
 
 }  // namespace keyanim::app
