@@ -6,6 +6,7 @@
 
 #include "keyanim/app/cycles.h"
 #include "keyanim/app/key_model_fit.h"
+#include "keyanim/app/key_selection.h"
 #include "keyanim/app/report.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/keys/condition.h"
@@ -195,6 +196,7 @@ Result<ReportData> BuildReportData(const ReportOptions& options) {
   for (int k = 0; k < c; ++k) CurveExtrema(ext.col(k), &d.maxima[k], &d.minima[k]);
   const int nk = std::min(o.num_keys, m.num_frames);
   ConditionSearchOptions co;
+  co.max_candidates = kMaxKeyCandidates;
   co.model.variant = o.variant.value_or(kDefaultVariant);
   const Eigen::MatrixXd& p = m.KeyProjections(o.fourier);
   if (Result<ConditionSearchResult> cr = SelectKeysByCondition(p, nk, co); cr.ok())

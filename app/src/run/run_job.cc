@@ -10,6 +10,7 @@
 #include "keyanim/app/next_key.h"
 #include "keyanim/app/prediction_files.h"
 #include "keyanim/app/report.h"
+#include "keyanim/app/key_selection.h"
 #include "keyanim/app/run.h"
 #include "keyanim/app/silhouettes.h"
 #include "keyanim/app/staging.h"
@@ -222,6 +223,7 @@ Result<RunResult> RunRun(const RunOptions& o, const ProgressFn& progress) {
   KEYANIM_ASSIGN_OR_RETURN(ModelInput model, Analyse(o, folder, progress, &r.frames, &r.messages));
   KEYANIM_RETURN_IF_ERROR(WriteFileAtomic(folder.Staged("run.json"), RunRecordJson(o)));
   ConditionSearchOptions co;
+  co.max_candidates = kMaxKeyCandidates;
   co.model.variant = o.fit.variant;
   Result<ConditionSearchResult> found = SelectKeysByCondition(model.projections, o.num_keys, co);
   if (!found.ok()) return found.status().WithContext(o.video);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include "condition_search.h"
 
@@ -161,8 +162,40 @@ std::int64_t Binomial(int n, int k) {
 Status ConditionSearchOptions::Validate() const {
   KEYANIM_RETURN_IF_ERROR(model.Validate());
   if (num_threads < 1) return InvalidArgument("condition search: num_threads must be >= 1");
+  if (max_candidates < 0) return InvalidArgument("condition search: max_candidates must be >= 0");
   return Status::Ok();
 }
+
+namespace {
+
+// The frames the search runs over: the first of each set of equal rows, then
+// (max_candidates > 0) at most max_candidates of those, evenly spread.
+std::vector<int> CandidateFrames(const Eigen::MatrixXd& projections, int max_candidates) {
+  std::vector<int> order(projections.rows());
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
+  const auto row_less = [&](int a, int b) {
+    for (Eigen::Index c = 0; c < projections.cols(); ++c)
+      if (projections(a, c) != projections(b, c)) return projections(a, c) < projections(b, c);
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), row_less);
+  std::vector<int> distinct;
+  for (size_t i = 0; i < order.size(); ++i)
+    if (i == 0 || projections.row(order[i]) != projections.row(order[i - 1]))
+      distinct.push_back(order[i]);
+  std::sort(distinct.begin(), distinct.end());
+  const int d = static_cast<int>(distinct.size());
+  if (max_candidates == 0 || d <= max_candidates) return distinct;
+  std::vector<int> spread(max_candidates);
+  for (int i = 0; i < max_candidates; ++i)
+    spread[i] = distinct[static_cast<int64_t>(i) * d / max_candidates];
+  return spread;
+}
+
+Result<ConditionSearchResult> SearchAll(const Eigen::MatrixXd& projections, int num_keys,
+                                        const ConditionSearchOptions& options);
+
+}  // namespace
 
 Result<ConditionSearchResult> SelectKeysByCondition(const Eigen::MatrixXd& projections,
                                                     int num_keys,
@@ -174,6 +207,35 @@ Result<ConditionSearchResult> SelectKeysByCondition(const Eigen::MatrixXd& proje
     return InvalidArgument(std::to_string(num_keys) + " keys but only " + std::to_string(n) +
                            " frames");
   if (!projections.allFinite()) return InvalidArgument("condition search: projections contain NaN");
+  const std::vector<int> candidates = CandidateFrames(projections, options.max_candidates);
+  if (static_cast<int>(candidates.size()) < num_keys)
+    return FailedPrecondition("condition search: " + std::to_string(num_keys) + " keys but only " +
+                              std::to_string(candidates.size()) + " distinct frames");
+  Result<ConditionSearchResult> found =
+      static_cast<int>(candidates.size()) == n
+          ? SearchAll(projections, num_keys, options)
+          : SearchAll(SelectRows(projections, candidates), num_keys, options);
+  if (!found.ok()) return found.status();
+  ConditionSearchResult out = std::move(*found);
+  if (out.keys.empty())
+    return FailedPrecondition("condition search: every combination of " + std::to_string(num_keys) +
+                              " of " + std::to_string(n) + " frames is singular");
+  if (static_cast<int>(candidates.size()) != n)
+    for (int& k : out.keys) k = candidates[k];  // candidates increase: so do the keys
+  if (!(out.condition <= options.model.max_condition))
+    return FailedPrecondition("condition search: the best key set " + FormatKeys(out.keys) +
+                              " is singular (condition number " + std::to_string(out.condition) +
+                              ")");
+  out.combinations = Binomial(n, num_keys);
+  out.candidates = static_cast<int>(candidates.size());
+  return out;
+}
+
+namespace {
+
+Result<ConditionSearchResult> SearchAll(const Eigen::MatrixXd& projections, int num_keys,
+                                        const ConditionSearchOptions& options) {
+  const int n = static_cast<int>(projections.rows());
   KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd q,
                            KeyDesignMatrix(projections, num_keys, options.model));
   if (q.cols() != num_keys)
@@ -207,15 +269,14 @@ Result<ConditionSearchResult> SelectKeysByCondition(const Eigen::MatrixXd& proje
   out.keys = best.keys();
   out.combinations = Binomial(n, num_keys);
   for (auto e : exact) out.exact_evaluations += e;
-  if (out.keys.empty() || out.keys[0] < 0)
-    return FailedPrecondition("condition search: every combination of " + std::to_string(num_keys) +
-                              " of " + std::to_string(n) + " frames is singular");
+  if (out.keys.empty() || out.keys[0] < 0) {
+    out.keys.clear();  // every combination is singular
+    return out;
+  }
   out.condition = ConditionNumber(SelectRows(q, out.keys));
-  if (!(out.condition <= options.model.max_condition))
-    return FailedPrecondition("condition search: the best key set " + FormatKeys(out.keys) +
-                              " is singular (condition number " + std::to_string(out.condition) +
-                              ")");
   return out;
 }
+
+}  // namespace
 
 }  // namespace keyanim

@@ -111,6 +111,46 @@ TEST(ConditionSearch, FourKeysOnLongerClipMatchesBruteForce) {
   EXPECT_LT(r->exact_evaluations, r->combinations);  // the prune does something
 }
 
+// A looped clip: every later copy of a frame is left out of the search, and
+// the answer is the short clip's (its first occurrences).
+TEST(ConditionSearch, LoopedClipGivesTheShortClipsKeys) {
+  const Eigen::MatrixXd p = RandomProjections(30, 4, 7);
+  Eigen::MatrixXd looped(300, 4);
+  for (int copy = 0; copy < 10; ++copy) looped.middleRows(30 * copy, 30) = p;
+  auto shrt = SelectKeysByCondition(p, 4, {});
+  auto lng = SelectKeysByCondition(looped, 4, {});
+  ASSERT_TRUE(shrt.ok() && lng.ok());
+  EXPECT_EQ(lng->keys, shrt->keys);
+  EXPECT_EQ(lng->candidates, 30);
+  EXPECT_DOUBLE_EQ(lng->condition, shrt->condition);
+  EXPECT_EQ(lng->combinations, Binomial(300, 4));
+}
+
+// max_candidates: the exact search over frames 0, 4, 8, ... of 200 (50 of
+// them), mapped back to the clip's frames.
+TEST(ConditionSearch, MaxCandidatesSearchesEvenlySpreadFrames) {
+  const Eigen::MatrixXd p = RandomProjections(200, 4, 11);
+  ConditionSearchOptions o;
+  o.max_candidates = 50;
+  auto spread = SelectKeysByCondition(p, 4, o);
+  ASSERT_TRUE(spread.ok()) << spread.status().message();
+  EXPECT_EQ(spread->candidates, 50);
+  std::vector<int> every_fourth;
+  for (int i = 0; i < 200; i += 4) every_fourth.push_back(i);
+  auto sub = SelectKeysByCondition(SelectRows(p, every_fourth), 4, {});
+  ASSERT_TRUE(sub.ok());
+  std::vector<int> expected;
+  for (int k : sub->keys) expected.push_back(4 * k);
+  EXPECT_EQ(spread->keys, expected);
+  EXPECT_NEAR(spread->condition, sub->condition, 1e-12 * sub->condition);
+  // Below the cap the search is the exact one.
+  o.max_candidates = 200;
+  auto exact = SelectKeysByCondition(p, 4, o);
+  ASSERT_TRUE(exact.ok());
+  EXPECT_EQ(exact->keys, SelectKeysByCondition(p, 4, {})->keys);
+  EXPECT_EQ(exact->candidates, 200);
+}
+
 // Random sizes, shapes and scales (both variants, nc = 3, 4, 5), including
 // duplicated frames, which make exact ties: the search must return the
 // lexicographically smallest of the tied sets, as the brute force (which keeps

@@ -17,6 +17,12 @@
 
 namespace keyanim::app {
 
+// The most frames the condition search of `run` and `report` runs over: a
+// clip with more distinct frames is searched over this many, evenly spread
+// (keys/condition.h, max_candidates). 4 keys of 1,000 frames take ~4 s CPU;
+// the exact search over 10,000 would not end and its Gram matrix is 800 MB.
+inline constexpr int kMaxKeyCandidates = 1000;
+
 enum class Trajectories {
   kRaw,       // the PCA projections as computed
   kFiltered,  // the Fourier-filtered ones

@@ -28,6 +28,13 @@ namespace keyanim {
 struct ConditionSearchOptions {
   KeyModelOptions model;  // the variant (and m = num_columns, default nc)
   int num_threads = 2;    // >= 1
+  // The search runs over the clip's distinct frames (a frame whose
+  // projections equal an earlier one's cannot improve on it: same answer).
+  // 0: over all of them, exact. Else over at most this many of them, evenly
+  // spread over the clip: exact over those, no longer over the clip, for
+  // clips the exhaustive search cannot cover (C(10000, 4) ≈ 4e14 sets) and
+  // whose n x n Gram matrix would not fit (8 n² bytes).
+  int max_candidates = 0;
   Status Validate() const;
 };
 
@@ -36,6 +43,7 @@ struct ConditionSearchResult {
       keys;  // 0-based frames, increasing; ties broken by the lexicographically smallest set
   double condition = 0.0;              // cond(Q_K), recomputed with JacobiSVD
   std::int64_t combinations = 0;       // C(n, nc)
+  int candidates = 0;                  // the frames searched over (<= n)
   std::int64_t exact_evaluations = 0;  // full key sets whose eigenvalues were computed exactly
 };
 
