@@ -3,6 +3,7 @@
 #include "keyanim/keys/cluster.h"
 #include "keyanim/keys/condition.h"
 #include "keyanim/keys/optimal.h"
+#include "keyanim/keys/phase_keys.h"
 #include "keyanim/keys/spline.h"
 
 namespace keyanim {
@@ -12,19 +13,29 @@ Result<KeyCriterion> ParseKeyCriterion(const std::string& name) {
   if (name == "spline") return KeyCriterion::kSpline;
   if (name == "cluster") return KeyCriterion::kCluster;
   if (name == "optimal") return KeyCriterion::kOptimal;
+  if (name == "phase") return KeyCriterion::kPhase;
   return InvalidArgument("unknown key criterion '" + name +
-                         "' (expected condition, spline, cluster or optimal)");
+                         "' (expected condition, spline, cluster, optimal or phase)");
 }
 
 const char* KeyCriterionName(KeyCriterion criterion) {
-  static const char* const kNames[] = {"condition", "spline", "cluster", "optimal"};  // enum order
+  static const char* const kNames[] = {"condition", "spline", "cluster", "optimal",
+                                       "phase"};  // enum order
   return kNames[static_cast<int>(criterion)];
 }
 
 Result<std::vector<int>> SelectKeys(const Eigen::MatrixXd& p, int count, KeyCriterion criterion,
-                                    const Eigen::MatrixXd& reference,
-                                    const KeyModelOptions& model) {
+                                    const Eigen::MatrixXd& reference, const KeyModelOptions& model,
+                                    std::string* note) {
+  if (note) note->clear();
   switch (criterion) {
+    case KeyCriterion::kPhase: {
+      Result<PhaseKeyResult> r = SelectKeysByPhase(p, count);
+      if (r.ok()) return r->keys;
+      if (r.status().code() != StatusCode::kFailedPrecondition) return r.status();
+      if (note) *note = r.status().message() + ": keys by the condition criterion";
+      return SelectKeys(p, count, KeyCriterion::kCondition, reference, model);
+    }
     case KeyCriterion::kCondition: {
       ConditionSearchOptions o;
       o.model = model;

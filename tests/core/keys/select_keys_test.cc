@@ -26,15 +26,17 @@ struct Clip {
   }
 };
 
-TEST(SelectKeys, ParsesTheFourCriteriaAndRejectsOthersListingThem) {
+TEST(SelectKeys, ParsesTheFiveCriteriaAndRejectsOthersListingThem) {
   EXPECT_EQ(*ParseKeyCriterion("condition"), KeyCriterion::kCondition);
   EXPECT_EQ(*ParseKeyCriterion("spline"), KeyCriterion::kSpline);
   EXPECT_EQ(*ParseKeyCriterion("cluster"), KeyCriterion::kCluster);
   EXPECT_EQ(*ParseKeyCriterion("optimal"), KeyCriterion::kOptimal);
+  EXPECT_EQ(*ParseKeyCriterion("phase"), KeyCriterion::kPhase);
+  EXPECT_STREQ(KeyCriterionName(KeyCriterion::kPhase), "phase");
   const Status bad = ParseKeyCriterion("best").status();
   EXPECT_EQ(bad.code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(bad.message(),
-            "unknown key criterion 'best' (expected condition, spline, cluster or optimal)");
+            "unknown key criterion 'best' (expected condition, spline, cluster, optimal or phase)");
 }
 
 // Each name dispatches to its criterion: the same keys as the direct call.
