@@ -8,10 +8,18 @@
 // condition keys against the condition criterion's own 5 keys, for the
 // affine key model and the phase estimator, with the best 5th key the ground
 // truth would pick (the oracle) for scale.
+// With --criteria condition,phase,phase-best,optimal, instead: per key
+// criterion (keys/select_keys.h) its keys, their span floor and the affine
+// key model's and the phase estimator's errors. "phase-best" is the phase
+// criterion's candidate set (one per offset) of least phase-estimator error,
+// "optimal" the exhaustive optimum of the affine key model against the
+// ground truth's quaternion pose vectors (keys/optimal.h); both need the
+// truth (oracles), the optimum also C(n, K) <= --max-combinations.
 //
 // Usage: weights_ablation [--clips a,b] [--sources exact,own] [--keys 4,8]
 //                         [--cache DIR]   (projections and keys are cached there)
 //                         [--suggest 1]
+//                         [--criteria a,b] [--max-combinations N]
 #include <fmt/format.h>
 
 #include <chrono>
@@ -24,9 +32,12 @@
 #include "keyanim/anim/evaluate.h"
 #include "keyanim/anim/ground_truth.h"
 #include "keyanim/anim/key_poses.h"
+#include "keyanim/anim/pose_blend.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
 #include "keyanim/keys/next_key.h"
+#include "keyanim/keys/optimal.h"
+#include "keyanim/keys/phase_keys.h"
 #include "keyanim/model/analysis_model.h"
 #include "keyanim/video/image.h"
 #include "keyanim/video/silhouettes.h"
@@ -216,6 +227,120 @@ void SuggestRows(const std::string& clip, const std::string& source, const ClipT
   }
 }
 
+Result<std::vector<int>> CachedKeys(const std::string& cached) {
+  Eigen::MatrixXd m;
+  if (!LoadMatrix(cached, &m)) return NotFound(cached);
+  std::vector<int> k;
+  for (int i = 0; i < m.cols(); ++i) k.push_back(static_cast<int>(m(0, i)));
+  return k;
+}
+
+void SaveKeys(const std::string& cached, const std::vector<int>& keys) {
+  Eigen::MatrixXd m(1, keys.size());
+  for (size_t i = 0; i < keys.size(); ++i) m(0, i) = keys[i];
+  SaveMatrix(cached, m);
+}
+
+// The truth as quaternion pose vectors (the layout the predictor blends in).
+Result<Eigen::MatrixXd> TruthPoseMatrix(const ClipTruth& d) {
+  PoseLayoutOptions lo;
+  lo.blend = BlendSpace::kQuaternion;
+  lo.size = d.rig.Size();
+  KEYANIM_ASSIGN_OR_RETURN(PoseLayout layout,
+                           MakePoseLayout(d.rig.skeleton, d.rig.PelvisJoint(), d.truth.frames, lo));
+  Eigen::MatrixXd ref;
+  for (int f = 0; f < d.truth.num_frames(); ++f) {
+    const Eigen::RowVectorXd row = EncodePose(layout, d.rig.skeleton, d.truth.frames[f]);
+    if (f == 0) ref.resize(d.truth.num_frames(), row.size());
+    ref.row(f) = row;
+  }
+  return ref;
+}
+
+// The keys of one criterion; NotFound / Unavailable when not measured.
+Result<std::vector<int>> CriterionKeys(const std::string& criterion, const ClipTruth& d,
+                                       const Eigen::MatrixXd& p, int nc, const std::string& tag,
+                                       const fs::path& cache, std::int64_t max_combinations) {
+  const int n = static_cast<int>(p.rows());
+  if (criterion == "condition") {
+    // The exhaustive condition search for 8 of 69-120 frames takes hours:
+    // only cached or small searches.
+    Result<std::vector<int>> k =
+        CachedKeys((cache / fmt::format("{}.keys{}.bin", tag, nc)).string());
+    if (k.ok() || Binomial(n, nc) > 50'000'000) return k;
+    return ConditionKeys(p, nc, tag, cache);
+  }
+  if (criterion.rfind("phase", 0) == 0) {
+    KEYANIM_ASSIGN_OR_RETURN(PhaseKeyResult r, SelectKeysByPhase(p, nc));
+    if (criterion == "phase") return r.keys;
+    WeightEstimatorOptions o;
+    o.estimator = WeightEstimator::kPhase;
+    double best = 1e9;
+    std::vector<int> keys;
+    for (const std::vector<int>& c : r.candidates) {
+      Result<double> e = KeyError(d, p, c, o);
+      if (criterion == "phase-residual") {  // images only: next_key.h's measure
+        Result<WeightEstimate> w = EstimateWeights(p, c, o);
+        e = w.ok() ? Result<double>(BlendResiduals(p, c, w->weights).mean())
+                   : Result<double>(w.status());
+      }
+      if (e.ok() && *e < best) best = *e, keys = c;
+    }
+    return keys;
+  }
+  const std::string cached = (cache / fmt::format("{}.optimal{}.bin", tag, nc)).string();
+  if (Result<std::vector<int>> k = CachedKeys(cached); k.ok()) return k;
+  if (Binomial(n, nc) > max_combinations) return NotFound("too many combinations");
+  KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd ref, TruthPoseMatrix(d));
+  ExhaustiveSearchOptions eo;
+  eo.model.variant = KeyModelVariant::kAffine;
+  eo.num_ranked = 1;
+  eo.max_combinations = max_combinations;
+  KEYANIM_ASSIGN_OR_RETURN(ExhaustiveSearchResult r, SearchAllCombinations(p, ref, nc, eo));
+  SaveKeys(cached, r.best_by_error[0].keys);
+  return r.best_by_error[0].keys;
+}
+
+void CriteriaRows(const std::string& clip, const std::string& source, const ClipTruth& d,
+                  const Eigen::MatrixXd& p, const std::vector<int>& key_counts,
+                  const std::vector<std::string>& criteria, const fs::path& cache,
+                  std::int64_t max_combinations) {
+  for (int nc : key_counts) {
+    for (const std::string& criterion : criteria) {
+      const auto t0 = std::chrono::steady_clock::now();
+      Result<std::vector<int>> keys =
+          CriterionKeys(criterion, d, p, nc, clip + "." + source, cache, max_combinations);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!keys.ok()) {
+        std::printf("| %s | %s | %d | %s | not measured (%s) | | | | |\n", clip.c_str(),
+                    source.c_str(), nc, criterion.c_str(), keys.status().message().c_str());
+        continue;
+      }
+      Result<KeyPoses> poses = KeyPosesFromClip(d.truth, *keys, nullptr, clip);
+      if (!poses.ok()) continue;
+      SpanFloorOptions fo;
+      fo.rig_size = d.rig.Size();
+      Result<SpanFloor> floor =
+          ComputeSpanFloor(d.rig.skeleton, d.rig.PelvisJoint(), *poses, d.truth, fo);
+      std::string errors;
+      double phase_error = 0;
+      for (WeightEstimator e : {WeightEstimator::kAffine, WeightEstimator::kPhase}) {
+        WeightEstimatorOptions o;
+        o.estimator = e;
+        Result<double> err = KeyError(d, p, *keys, o);
+        errors += err.ok() ? fmt::format(" {:.2f} |", *err) : std::string(" - |");
+        if (e == WeightEstimator::kPhase && err.ok()) phase_error = *err;
+      }
+      const double fl = floor.ok() ? floor->floor_deg() : 0;
+      std::printf("| %s | %s | %d | %s | %s | %.2f |%s %.2f | %.1f s |\n", clip.c_str(),
+                  source.c_str(), nc, criterion.c_str(), FormatKeys(*keys).c_str(), fl,
+                  errors.c_str(), fl > 0 ? phase_error / fl : 0.0, seconds);
+      std::fflush(stdout);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -238,6 +363,25 @@ int main(int argc, char** argv) {
   std::vector<int> key_counts;
   for (const std::string& k : Split(args.count("--keys") ? args["--keys"] : "4,5,6,8"))
     key_counts.push_back(std::stoi(k));
+  if (args.count("--criteria")) {
+    const std::vector<std::string> criteria = Split(args["--criteria"]);
+    const std::int64_t max_combinations =
+        args.count("--max-combinations") ? std::stoll(args["--max-combinations"]) : 9'000'000;
+    std::printf(
+        "| clip | source | keys | criterion | key frames | span floor | affine | phase | "
+        "phase / floor | time |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& clip : clips) {
+      int n = 0;
+      Result<ClipTruth> d = LoadTruth(data / "clips" / clip, &n);
+      if (!d.ok()) continue;
+      for (const std::string& source : sources) {
+        Result<Eigen::MatrixXd> p = Projections(data / "clips" / clip, source, cache);
+        if (p.ok())
+          CriteriaRows(clip, source, *d, *p, key_counts, criteria, cache, max_combinations);
+      }
+    }
+    return 0;
+  }
   if (args.count("--suggest")) {
     std::printf(
         "| clip | source | estimator | 4 condition keys | error | suggested 5th | error | "

@@ -22,13 +22,14 @@ using nlohmann::json;
 struct Chosen {
   std::vector<int> keys;
   double condition = 0.0;
+  std::string note;  // why the criterion fell back to another, else empty
 };
 
 Result<Chosen> Choose(const KeysOptions& o, const Eigen::MatrixXd& p, const Eigen::MatrixXd& ref,
                       const KeyModelOptions& km) {
   if (!o.current.empty()) {
     KEYANIM_RETURN_IF_ERROR(ValidateKeys(o.current, static_cast<int>(p.rows())));
-    Chosen c{o.current, 0.0};
+    Chosen c{o.current, 0.0, ""};
     KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd q,
                              KeyDesignMatrix(p, static_cast<int>(c.keys.size()), km));
     c.condition = ConditionNumber(SelectRows(q, c.keys));
@@ -37,7 +38,7 @@ Result<Chosen> Choose(const KeysOptions& o, const Eigen::MatrixXd& p, const Eige
   if (o.criterion == KeyCriterion::kOptimal && ref.size() == 0)
     return InvalidArgument("keys: --criterion optimal needs --reference POSES");
   Chosen c;
-  KEYANIM_ASSIGN_OR_RETURN(c.keys, SelectKeys(p, o.count, o.criterion, ref, km));
+  KEYANIM_ASSIGN_OR_RETURN(c.keys, SelectKeys(p, o.count, o.criterion, ref, km, &c.note));
   KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd q, KeyDesignMatrix(p, o.count, km));
   c.condition = ConditionNumber(SelectRows(q, c.keys));
   return c;
@@ -183,6 +184,7 @@ Result<std::string> KeysText(const KeysOptions& o, KeysResult* result) {
               {"trajectories", trajectories_name},
               {"condition", c.condition},
               {"num_frames", model.num_frames}};
+  if (!c.note.empty()) out["note"] = c.note;
   if (ref.size()) {
     KEYANIM_ASSIGN_OR_RETURN(KeyPrediction pred,
                              PredictPoses(p, c.keys, SelectRows(ref, c.keys), km));
@@ -196,6 +198,7 @@ Result<std::string> KeysText(const KeysOptions& o, KeysResult* result) {
     for (int k : c.keys) text += " " + std::to_string(k);
     text += fmt::sprintf("\ncriterion %s, %s model, %s trajectories: condition number %.6f\n",
                          criterion_name, variant_name, trajectories_name, c.condition);
+    if (!c.note.empty()) text += "note: " + c.note + "\n";
     if (ref.size())
       text += fmt::sprintf("error vs reference: %.6f (sum |Y - Yref|), mean abs %.6f\n",
                            out["error"].get<double>(), out["mean_abs_error"].get<double>());

@@ -16,6 +16,8 @@
 #include "keyanim/base/staged_dir.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
+#include "keyanim/keys/select_keys.h"
+#include "keyanim/model/key_model.h"
 #include "keyanim/video/image.h"
 #include "keyanim/video/mask_import.h"
 
@@ -193,6 +195,33 @@ void AddFramesToCheck(const RunOptions& o, const ModelInput& model, const std::v
               s->frame));
 }
 
+// The keys of o.criterion and the key model's condition number for them; a
+// phase criterion that finds no gait period falls back to condition, said in
+// an Info line.
+Status ChooseRunKeys(const RunOptions& o, const ModelInput& model, RunResult* r) {
+  if (o.criterion == KeyCriterion::kCondition) {
+    ConditionSearchOptions co;
+    co.model.variant = o.fit.variant;
+    Result<ConditionSearchResult> found = SelectKeysByCondition(model.projections, o.num_keys, co);
+    if (!found.ok()) return found.status().WithContext(o.video);
+    r->keys = found->keys;
+    r->condition = found->condition;
+    return Status::Ok();
+  }
+  KeyModelOptions km;
+  km.variant = o.fit.variant;
+  std::string note;
+  Result<std::vector<int>> keys =
+      SelectKeys(model.projections, o.num_keys, o.criterion, Eigen::MatrixXd(), km, &note);
+  if (!keys.ok()) return keys.status().WithContext(o.video);
+  if (!note.empty()) r->messages.Info("note: " + note);
+  r->keys = *keys;
+  Result<Eigen::MatrixXd> q = KeyDesignMatrix(model.projections, o.num_keys, km);
+  if (!q.ok()) return q.status().WithContext(o.video);
+  r->condition = ConditionNumber(SelectRows(*q, r->keys));
+  return Status::Ok();
+}
+
 // Removes the earlier run's outputs this run did not make, then moves the
 // staged files into the user's folder.
 Status CommitRun(StagedDir& staged, const RunFolder& folder) {
@@ -205,9 +234,9 @@ Status CommitRun(StagedDir& staged, const RunFolder& folder) {
 }  // namespace
 
 Status RunOptions::Validate() const {
-  if (criterion != KeyCriterion::kCondition)
+  if (criterion != KeyCriterion::kCondition && criterion != KeyCriterion::kPhase)
     return InvalidArgument(
-        "run: only --criterion condition is wired yet (use keyanim keys for others)");
+        "run: only --criterion condition or phase is wired (use keyanim keys for others)");
   if (video.empty()) return InvalidArgument("run: no video given");
   if (rig.empty()) return InvalidArgument("--rig is required");
   if (out_dir.empty()) return InvalidArgument("--out is required");
@@ -226,12 +255,7 @@ Result<RunResult> RunRun(const RunOptions& o, const ProgressFn& progress) {
   RunResult r;
   KEYANIM_ASSIGN_OR_RETURN(ModelInput model, Analyse(o, folder, progress, &r.frames));
   KEYANIM_RETURN_IF_ERROR(WriteFileAtomic(folder.Staged("run.json"), RunRecordJson(o)));
-  ConditionSearchOptions co;
-  co.model.variant = o.fit.variant;
-  Result<ConditionSearchResult> found = SelectKeysByCondition(model.projections, o.num_keys, co);
-  if (!found.ok()) return found.status().WithContext(o.video);
-  r.keys = found->keys;
-  r.condition = found->condition;
+  KEYANIM_RETURN_IF_ERROR(ChooseRunKeys(o, model, &r));
   const std::string criterion = KeyCriterionName(o.criterion);
   const std::string variant = KeyModelVariantName(o.fit.variant);
   KEYANIM_RETURN_IF_ERROR(

@@ -120,6 +120,7 @@ Result<PhaseKeyResult> SelectKeysByPhase(const Eigen::MatrixXd& p, int count,
     for (int k : keys) atyp += a(k) / count;
     const double cover = Coverage(x, keys);
     const double score = cover + atyp;
+    out.candidates.push_back(keys);
     if (out.keys.empty() || score < best_score - eps) {
       best_score = score;
       out.keys = std::move(keys);

@@ -50,7 +50,8 @@ KEYANIM_ENUM_NAMES(app::WeightSource, {app::WeightSource::kKeyModel, "key-model"
 KEYANIM_ENUM_NAMES_FROM(BlendSpace, BlendSpaceName, BlendSpace::kEuler, BlendSpace::kQuaternion,
                         BlendSpace::kLogMap);
 KEYANIM_ENUM_NAMES_FROM(KeyCriterion, KeyCriterionName, KeyCriterion::kCondition,
-                        KeyCriterion::kSpline, KeyCriterion::kCluster, KeyCriterion::kOptimal);
+                        KeyCriterion::kSpline, KeyCriterion::kCluster, KeyCriterion::kOptimal,
+                        KeyCriterion::kPhase);
 KEYANIM_ENUM_NAMES_FROM(SilhouetteMethod, MethodName, SilhouetteMethod::kAuto,
                         SilhouetteMethod::kColor, SilhouetteMethod::kBackground,
                         SilhouetteMethod::kPan, SilhouetteMethod::kLearned,

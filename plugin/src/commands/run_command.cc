@@ -15,6 +15,9 @@ KEYANIM_JOB_COMMAND(Run, "run", app::RunRun, app::RunOptions,
                        "clip.json frame map for --poses", kPlain))
     .Flag("out", &O::out_dir, "Output folder", kRequired)
     .Flag("count", &O::num_keys, "Number of keys", kShowDefault)
+    .Flag("criterion", &O::criterion,
+          "Keys: condition (least cond of the key model) | phase (even over the gait cycle)",
+          kShowDefault)
     .Then(KeyModelFlags(&O::fit))
     .Flag("method", &O::method,
           "Segmentation: auto, color, background, pan, learned, grabcut or masks", kShowDefault)

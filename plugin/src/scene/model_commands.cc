@@ -107,8 +107,9 @@ class SelectKeysCommand : public NodeMemberCommand<std::vector<int>> {
 
   static Syntax MakeSyntax() {
     Syntax s;
-    FlagSpec criterion = MakeFlag("cr", "criterion", ArgType::kString, "how the keys are chosen",
-                                  "condition", {"condition", "spline", "cluster", "optimal"});
+    FlagSpec criterion =
+        MakeFlag("cr", "criterion", ArgType::kString, "how the keys are chosen", "condition",
+                 {"condition", "spline", "cluster", "optimal", "phase"});
     s.SetDescription("choose the key frames (0-based video frames) of keyModel1")
         .AddFlag("c", "count", ArgType::kInt, "number of keys", "4")
         .AddFlag(criterion)

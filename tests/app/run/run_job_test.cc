@@ -38,7 +38,9 @@ TEST(RunJob, ValidateNamesTheProblem) {
   EXPECT_TRUE(o.Validate().ok());
   o.criterion = KeyCriterion::kSpline;
   EXPECT_EQ(o.Validate().message(),
-            "run: only --criterion condition is wired yet (use keyanim keys for others)");
+            "run: only --criterion condition or phase is wired (use keyanim keys for others)");
+  o.criterion = KeyCriterion::kPhase;
+  EXPECT_TRUE(o.Validate().ok());
   o = Sample("");
   EXPECT_EQ(o.Validate().message(), "--out is required");
 }

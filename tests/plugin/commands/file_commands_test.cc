@@ -107,7 +107,7 @@ TEST_F(FileCommandsTest, SyntaxKeepsTheSubcommandsFlags) {
   const FlagSpec* criterion = keys.FindFlag("criterion");
   ASSERT_NE(criterion, nullptr);
   EXPECT_EQ(criterion->choices,
-            (std::vector<std::string>{"condition", "spline", "cluster", "optimal"}));
+            (std::vector<std::string>{"condition", "spline", "cluster", "optimal", "phase"}));
   EXPECT_EQ(criterion->default_value, "condition");
   EXPECT_EQ(keys.FindFlag("json")->type, ArgType::kBool);
 
@@ -258,7 +258,7 @@ TEST_F(FileCommandsModelTest, BadValuesGetOneLineErrors) {
   Result<std::string> r = Run("keys " + Model() + " -criterion best");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().message(),
-            "keys: -criterion must be one of condition|spline|cluster|optimal, got 'best'");
+            "keys: -criterion must be one of condition|spline|cluster|optimal|phase, got 'best'");
   r = Run("keys " + Model() + " -count four");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().message(), "keys: -count expects an integer, got 'four'");

@@ -29,12 +29,13 @@ struct RunOptions {
   KeyPosesSource poses;  // empty path: stop after the keys, write the pose template
   std::string out_dir;
   int num_keys = 4;
-  KeyCriterion criterion = KeyCriterion::kCondition;  // only kCondition is wired
+  KeyCriterion criterion = KeyCriterion::kCondition;  // kCondition or kPhase
   FitOptions fit;
   SilhouetteMethod method = SilhouetteMethod::kAuto;
   SegmentationHints hints;  // a prompt, the user's masks, the learned model
-  // InvalidArgument: no video, rig or out_dir, num_keys < 1, another
-  // criterion, malformed hints.
+  // InvalidArgument: no video, rig or out_dir, num_keys < 1, a criterion
+  // other than condition or phase (the others need keyanim keys), malformed
+  // hints.
   Status Validate() const;
 };
 

@@ -47,6 +47,9 @@ struct PhaseKeyResult {
   double coverage = 0;            // mean_f min_k ‖x_f − x_key_k‖ (PCA units)
   double atypicality = 0;         // mean_k a_key_k (PCA units)
   GaitPhase phase;                // the gait phase the keys were chosen on
+  // Every candidate offset's keys (increasing), in increasing offset: the
+  // family the score chose from, for diagnostics (docs/weights.md).
+  std::vector<std::vector<int>> candidates;
 };
 
 // `count` keys of the n x p trajectories `p`. InvalidArgument for count
