@@ -8,10 +8,14 @@
 // condition keys against the condition criterion's own 5 keys, for the
 // affine key model and the phase estimator, with the best 5th key the ground
 // truth would pick (the oracle) for scale.
-// With --criteria condition,phase,phase-best,optimal, instead: per key
+// With --criteria condition,phase,phase-best,optimal (and the variants
+// phase-residual, phase-window, phase-window-best), instead: per key
 // criterion (keys/select_keys.h) its keys, their span floor and the affine
 // key model's and the phase estimator's errors. "phase-best" is the phase
-// criterion's candidate set (one per offset) of least phase-estimator error,
+// criterion's candidate set (one per offset) of least phase-estimator error
+// (phase-residual: of least silhouette residual, keys/next_key.h; phase-window:
+// K keys evenly inside one cycle [s, s + T), the window of best coverage, or
+// of least error for phase-window-best),
 // "optimal" the exhaustive optimum of the affine key model against the
 // ground truth's quaternion pose vectors (keys/optimal.h); both need the
 // truth (oracles), the optimum also C(n, K) <= --max-combinations.
@@ -257,6 +261,39 @@ Result<Eigen::MatrixXd> TruthPoseMatrix(const ClipTruth& d) {
   return ref;
 }
 
+// K keys evenly inside one cycle [s, s + T): the window of best coverage
+// (images only) or, by_error, of least phase-estimator error (an oracle).
+Result<std::vector<int>> WindowKeys(const ClipTruth& d, const Eigen::MatrixXd& p, int nc, double t,
+                                    bool by_error) {
+  WeightEstimatorOptions o;
+  o.estimator = WeightEstimator::kPhase;
+  const Eigen::MatrixXd x = p.leftCols(std::min<int>(8, static_cast<int>(p.cols())));
+  double best = 1e18;
+  std::vector<int> keys;
+  for (int start = 0; start + t <= p.rows() + 1e-9; ++start) {
+    std::vector<int> c;
+    for (int k = 0; k < nc; ++k)
+      c.push_back(std::min<int>(static_cast<int>(p.rows()) - 1,
+                                static_cast<int>(std::lround(start + k * t / nc))));
+    if (std::adjacent_find(c.begin(), c.end()) != c.end()) continue;
+    double score = 0;
+    if (by_error) {
+      Result<double> e = KeyError(d, p, c, o);
+      if (!e.ok()) continue;
+      score = *e;
+    } else {
+      for (int f = 0; f < x.rows(); ++f) {
+        double m = 1e18;
+        for (int k : c) m = std::min(m, (x.row(f) - x.row(k)).norm());
+        score += m;
+      }
+    }
+    if (score < best) best = score, keys = c;
+  }
+  if (keys.empty()) return NotFound("no window");
+  return keys;
+}
+
 // The keys of one criterion; NotFound / Unavailable when not measured.
 Result<std::vector<int>> CriterionKeys(const std::string& criterion, const ClipTruth& d,
                                        const Eigen::MatrixXd& p, int nc, const std::string& tag,
@@ -273,6 +310,8 @@ Result<std::vector<int>> CriterionKeys(const std::string& criterion, const ClipT
   if (criterion.rfind("phase", 0) == 0) {
     KEYANIM_ASSIGN_OR_RETURN(PhaseKeyResult r, SelectKeysByPhase(p, nc));
     if (criterion == "phase") return r.keys;
+    if (criterion.rfind("phase-window", 0) == 0)
+      return WindowKeys(d, p, nc, r.phase.period, criterion == "phase-window-best");
     WeightEstimatorOptions o;
     o.estimator = WeightEstimator::kPhase;
     double best = 1e9;
