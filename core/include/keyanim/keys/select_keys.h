@@ -30,10 +30,11 @@ const char* KeyCriterionName(KeyCriterion criterion);  // the names above
 // `reference` (n x r pose matrix) is used by kOptimal only and may be empty
 // otherwise; `model` by kCondition and kOptimal. Errors: each criterion's own
 // (count outside [1, n], too many combinations, ...); InvalidArgument for
-// kOptimal without a reference or with one of other than n rows. kPhase on a
-// clip with no gait period falls back to kCondition (with `model`) and, when
-// `note` is given, says so there ("no gait period (...): keys by the
-// condition criterion"); `note` is cleared otherwise.
+// kOptimal without a reference or with one of other than n rows. kPhase
+// (default PhaseKeyOptions: the phase estimator's gait phase) on a clip with
+// no gait period falls back to kCondition (with `model`) and, when `note` is
+// given, says so there ("no gait period: <why>: keys by the condition
+// criterion"); `note` is cleared otherwise.
 Result<std::vector<int>> SelectKeys(const Eigen::MatrixXd& p, int count, KeyCriterion criterion,
                                     const Eigen::MatrixXd& reference = Eigen::MatrixXd(),
                                     const KeyModelOptions& model = {}, std::string* note = nullptr);
