@@ -15,6 +15,11 @@
 #include "report/svg_plot.h"
 
 namespace keyanim::app {
+
+// The spline criterion's iterative fit grows faster than the clip: past this
+// many frames (a 10,000-frame clip took minutes in it) the report leaves its
+// keys and the cluster figure out, and says so.
+constexpr int kMaxSplineFrames = 2000;
 namespace {
 
 namespace fs = std::filesystem;
@@ -88,6 +93,7 @@ json DataJson(const ReportData& d) {
             {"spline_keys", d.spline_keys},
             {"thumbnail_frames", d.thumbnail_frames}};
   if (d.has_cycles) j["cycles"] = CycleJson(d.cycles);
+  if (!d.spline_note.empty()) j["spline_note"] = d.spline_note;
   if (d.has_cluster) {
     const ClusterFitData& c = d.cluster;
     j["cluster"] = {{"control_points", c.control_points},
@@ -201,10 +207,17 @@ Result<ReportData> BuildReportData(const ReportOptions& options) {
   const Eigen::MatrixXd& p = m.KeyProjections(o.fourier);
   if (Result<ConditionSearchResult> cr = SelectKeysByCondition(p, nk, co); cr.ok())
     d.condition_keys = cr->keys, d.condition = cr->condition;
-  if (Result<SplineKeyResult> sr = SelectKeysBySpline(p, nk); sr.ok()) d.spline_keys = sr->keys;
-  if (m.num_components() >= 2)
-    if (Result<ClusterFitData> cf = report::ClusterFit(m.trajectories, nk); cf.ok())
-      d.cluster = std::move(*cf), d.has_cluster = true;
+  if (m.num_frames > kMaxSplineFrames) {
+    d.spline_note = Sprintf(
+        "spline keys and the cluster figure are drawn for clips of up to %d "
+        "frames; this one has %d",
+        kMaxSplineFrames, m.num_frames);
+  } else {
+    if (Result<SplineKeyResult> sr = SelectKeysBySpline(p, nk); sr.ok()) d.spline_keys = sr->keys;
+    if (m.num_components() >= 2)
+      if (Result<ClusterFitData> cf = report::ClusterFit(m.trajectories, nk); cf.ok())
+        d.cluster = std::move(*cf), d.has_cluster = true;
+  }
   d.keys = o.keys.empty() ? d.condition_keys : o.keys;
   for (int k : d.keys)
     if (k < 0 || k >= m.num_frames)
@@ -396,6 +409,7 @@ Result<ReportResult> RunReport(const ReportOptions& o) {
               static_cast<int>(d.thumbnails.size()), ListText(d.keys).c_str(),
               d.has_cycles ? (", period " + Num(d.cycles.period.period) + " frames").c_str() : "",
               o.out.c_str(), html.size() / 1024.0));
+  if (!d.spline_note.empty()) r.messages.Info("report: " + d.spline_note);
   return r;
 }
 

@@ -96,6 +96,9 @@ struct ReportData {
   std::vector<int> condition_keys;               // condition-number criterion
   double condition = 0;
   std::vector<int> spline_keys;  // spline-fit criterion
+  // Why the spline keys and the cluster figure are left out ("" when drawn):
+  // the iterative spline fit is run on clips of up to kMaxSplineFrames.
+  std::string spline_note;
   bool has_cluster = false;
   ClusterFitData cluster;
   bool has_cycles = false;
