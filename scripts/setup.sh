@@ -14,6 +14,7 @@ PACKAGES=(
   blender python3-numpy  # headless test of the Blender add-on (its glTF importer needs numpy)
   slurm-wlm munge  # examples/export_clips.sh --slurm, tested on a local single-node Slurm
   jq  # JSON checks in tests/cli/scripts/*.sh
+  ffmpeg  # scripts/make_long_clip.sh (the long-clip checks of scripts/long_clip_memory.sh)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
