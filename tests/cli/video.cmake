@@ -77,3 +77,16 @@ add_test(NAME cli_silhouettes_prompt_refused
           "-DEXPECT=silhouettes: silhouette options: a prompt \\(box or point\\) is for the methods auto, grabcut and learned; method background does not use one"
           -DNEVER=${_sil_tmp}/refused
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/expect_error.cmake)
+# A learned size the model cannot take names its flag, for silhouettes and run alike.
+add_test(NAME cli_silhouettes_bad_learned_size
+  COMMAND ${CMAKE_COMMAND} -DEXE=${KEYANIM_EXE}
+          "-DARGS=silhouettes;${_sil_clip}/clip.mp4;--out;${_sil_tmp}/bad_size;--method;learned;--learned-size;65"
+          "-DEXPECT=silhouettes: --learned-size 65: expected a multiple of 64 in 64..1024 \\(0: the default\\)"
+          -DNEVER=${_sil_tmp}/bad_size
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/expect_error.cmake)
+add_test(NAME cli_run_bad_learned_size
+  COMMAND ${CMAKE_COMMAND} -DEXE=${KEYANIM_EXE}
+          "-DARGS=run;${_sil_clip}/clip.mp4;--rig;${PROJECT_SOURCE_DIR}/assets/rigs/horse_breed/horse_breed.glb;--out;${_sil_tmp}/bad_size_run;--learned-size;100"
+          "-DEXPECT=run: --learned-size 100: expected a multiple of 64 in 64..1024 \\(0: the default\\)"
+          -DNEVER=${_sil_tmp}/bad_size_run
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/expect_error.cmake)

@@ -22,7 +22,8 @@ struct SegmentationHints {
 
 // Sets o's prompt, masks folder and learned model from `hints`.
 // InvalidArgument naming the flag: both --box and --point, a malformed box
-// or point. (The prompt's place in the frame is checked against the video.)
+// or point, a learned size that is not a multiple of 64 in 0..1024. (The
+// prompt's place in the frame is checked against the video.)
 Status ApplySegmentationHints(const SegmentationHints& hints, SilhouetteOptions* o);
 
 }  // namespace keyanim::app
