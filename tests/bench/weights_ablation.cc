@@ -380,6 +380,71 @@ void CriteriaRows(const std::string& clip, const std::string& source, const Clip
   }
 }
 
+// The default table's rows of one clip and source: every estimator on the
+// condition keys of each count, beside the span floor.
+void AblationRows(const std::string& clip, const std::string& source, const ClipTruth& d,
+                  const Eigen::MatrixXd& p, const std::vector<int>& key_counts,
+                  const std::vector<Config>& configs, const fs::path& cache) {
+  for (int nc : key_counts) {
+    Result<std::vector<int>> keys = ConditionKeys(p, nc, clip + "." + source, cache);
+    if (!keys.ok()) continue;
+    Result<KeyPoses> poses = KeyPosesFromClip(d.truth, *keys, nullptr, clip);
+    if (!poses.ok()) continue;
+    SpanFloorOptions fo;
+    fo.rig_size = d.rig.Size();
+    Result<SpanFloor> floor =
+        ComputeSpanFloor(d.rig.skeleton, d.rig.PelvisJoint(), *poses, d.truth, fo);
+    fo.refine_iterations = 20;
+    Result<SpanFloor> floor_irls =
+        ComputeSpanFloor(d.rig.skeleton, d.rig.PelvisJoint(), *poses, d.truth, fo);
+    if (!floor.ok() || !floor_irls.ok()) continue;
+    std::printf("| %s | %s | %d %s | %.2f | %.2f |", clip.c_str(), source.c_str(), nc,
+                FormatKeys(*keys).c_str(), floor->floor_deg(), floor_irls->floor_deg());
+    double best = 1e9, period = 0;
+    std::string swaps;
+    for (const Config& c : configs) {
+      Result<WeightEstimate> w = EstimateWeights(p, *keys, c.options);
+      Result<Score> s = w.ok() ? Evaluate(d, *poses, w->weights) : Result<Score>(w.status());
+      if (!s.ok()) {
+        std::printf(" - |");
+        continue;
+      }
+      best = std::min(best, s->error);
+      if (c.name == "phase" && w->used == WeightEstimator::kPhase) period = w->phase.period;
+      std::printf(" %.2f%s |", s->error, w->note.empty() ? "" : "*");
+      swaps += fmt::format("{}{}", swaps.empty() ? "" : " ", s->swapped);
+    }
+    std::printf(" %.2f | %s | %.2f |\n", best / floor->floor_deg(), swaps.c_str(), period);
+    std::fflush(stdout);
+  }
+}
+
+// Calls fn(clip, source, truth, projections) for every clip and source whose
+// truth and projections load; with `report`, says on stderr which did not.
+template <class Fn>
+void ForEachClipSource(const std::vector<std::string>& clips,
+                       const std::vector<std::string>& sources, const fs::path& data,
+                       const fs::path& cache, bool report, Fn fn) {
+  for (const std::string& clip : clips) {
+    int n = 0;
+    Result<ClipTruth> d = LoadTruth(data / "clips" / clip, &n);
+    if (!d.ok()) {
+      if (report) std::fprintf(stderr, "%s: %s\n", clip.c_str(), d.status().message().c_str());
+      continue;
+    }
+    for (const std::string& source : sources) {
+      Result<Eigen::MatrixXd> p = Projections(data / "clips" / clip, source, cache);
+      if (!p.ok()) {
+        if (report)
+          std::fprintf(stderr, "%s %s: %s\n", clip.c_str(), source.c_str(),
+                       p.status().message().c_str());
+        continue;
+      }
+      fn(clip, source, *d, *p);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -409,16 +474,12 @@ int main(int argc, char** argv) {
     std::printf(
         "| clip | source | keys | criterion | key frames | span floor | affine | phase | "
         "phase / floor | time |\n|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const std::string& clip : clips) {
-      int n = 0;
-      Result<ClipTruth> d = LoadTruth(data / "clips" / clip, &n);
-      if (!d.ok()) continue;
-      for (const std::string& source : sources) {
-        Result<Eigen::MatrixXd> p = Projections(data / "clips" / clip, source, cache);
-        if (p.ok())
-          CriteriaRows(clip, source, *d, *p, key_counts, criteria, cache, max_combinations);
-      }
-    }
+    ForEachClipSource(clips, sources, data, cache, /*report=*/false,
+                      [&](const std::string& clip, const std::string& source, const ClipTruth& d,
+                          const Eigen::MatrixXd& p) {
+                        CriteriaRows(clip, source, d, p, key_counts, criteria, cache,
+                                     max_combinations);
+                      });
     return 0;
   }
   if (args.count("--suggest")) {
@@ -426,15 +487,9 @@ int main(int argc, char** argv) {
         "| clip | source | estimator | 4 condition keys | error | suggested 5th | error | "
         "5 condition keys | error | suggested better | oracle 5th | error |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const std::string& clip : clips) {
-      int n = 0;
-      Result<ClipTruth> d = LoadTruth(data / "clips" / clip, &n);
-      if (!d.ok()) continue;
-      for (const std::string& source : sources) {
-        Result<Eigen::MatrixXd> p = Projections(data / "clips" / clip, source, cache);
-        if (p.ok()) SuggestRows(clip, source, *d, *p, cache);
-      }
-    }
+    ForEachClipSource(clips, sources, data, cache, /*report=*/false,
+                      [&](const std::string& clip, const std::string& source, const ClipTruth& d,
+                          const Eigen::MatrixXd& p) { SuggestRows(clip, source, d, p, cache); });
     return 0;
   }
   const std::vector<Config> configs = Configs();
@@ -443,53 +498,10 @@ int main(int argc, char** argv) {
   std::printf(" best / floor | swaps (frames) | period |\n|---|---|---|---|---|");
   for (size_t i = 0; i < configs.size(); ++i) std::printf("---|");
   std::printf("---|---|---|\n");
-  for (const std::string& clip : clips) {
-    int n = 0;
-    Result<ClipTruth> d = LoadTruth(data / "clips" / clip, &n);
-    if (!d.ok()) {
-      std::fprintf(stderr, "%s: %s\n", clip.c_str(), d.status().message().c_str());
-      continue;
-    }
-    for (const std::string& source : sources) {
-      Result<Eigen::MatrixXd> p = Projections(data / "clips" / clip, source, cache);
-      if (!p.ok()) {
-        std::fprintf(stderr, "%s %s: %s\n", clip.c_str(), source.c_str(),
-                     p.status().message().c_str());
-        continue;
-      }
-      for (int nc : key_counts) {
-        Result<std::vector<int>> keys = ConditionKeys(*p, nc, clip + "." + source, cache);
-        if (!keys.ok()) continue;
-        Result<KeyPoses> poses = KeyPosesFromClip(d->truth, *keys, nullptr, clip);
-        if (!poses.ok()) continue;
-        SpanFloorOptions fo;
-        fo.rig_size = d->rig.Size();
-        Result<SpanFloor> floor =
-            ComputeSpanFloor(d->rig.skeleton, d->rig.PelvisJoint(), *poses, d->truth, fo);
-        fo.refine_iterations = 20;
-        Result<SpanFloor> floor_irls =
-            ComputeSpanFloor(d->rig.skeleton, d->rig.PelvisJoint(), *poses, d->truth, fo);
-        if (!floor.ok() || !floor_irls.ok()) continue;
-        std::printf("| %s | %s | %d %s | %.2f | %.2f |", clip.c_str(), source.c_str(), nc,
-                    FormatKeys(*keys).c_str(), floor->floor_deg(), floor_irls->floor_deg());
-        double best = 1e9, period = 0;
-        std::string swaps;
-        for (const Config& c : configs) {
-          Result<WeightEstimate> w = EstimateWeights(*p, *keys, c.options);
-          Result<Score> s = w.ok() ? Evaluate(*d, *poses, w->weights) : Result<Score>(w.status());
-          if (!s.ok()) {
-            std::printf(" - |");
-            continue;
-          }
-          best = std::min(best, s->error);
-          if (c.name == "phase" && w->used == WeightEstimator::kPhase) period = w->phase.period;
-          std::printf(" %.2f%s |", s->error, w->note.empty() ? "" : "*");
-          swaps += fmt::format("{}{}", swaps.empty() ? "" : " ", s->swapped);
-        }
-        std::printf(" %.2f | %s | %.2f |\n", best / floor->floor_deg(), swaps.c_str(), period);
-        std::fflush(stdout);
-      }
-    }
-  }
+  ForEachClipSource(clips, sources, data, cache, /*report=*/true,
+                    [&](const std::string& clip, const std::string& source, const ClipTruth& d,
+                        const Eigen::MatrixXd& p) {
+                      AblationRows(clip, source, d, p, key_counts, configs, cache);
+                    });
   return 0;
 }
