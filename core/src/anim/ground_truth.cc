@@ -168,10 +168,16 @@ Result<FrameMap> ReadFrameMap(const std::string& path) {
   if (j.contains("animation") && j["animation"].is_string()) map.animation = j["animation"];
   for (size_t i = 0; i < j["records"].size(); ++i) {
     const nlohmann::json& r = j["records"][i];
-    if (!r.is_object() || !r.contains("anim_frame") || !r["anim_frame"].is_number_integer() ||
-        r["anim_frame"].get<long long>() < 0)
+    const bool frame_ok = r.is_object() && r.contains("anim_frame") &&
+                          r["anim_frame"].is_number_integer() &&
+                          !r["anim_frame"].is_number_float() &&
+                          (r["anim_frame"].is_number_unsigned()
+                               ? r["anim_frame"].get<std::uint64_t>() <= INT32_MAX
+                               : r["anim_frame"].get<std::int64_t>() >= 0 &&
+                                     r["anim_frame"].get<std::int64_t>() <= INT32_MAX);
+    if (!frame_ok)
       return DataLoss(name + ": records[" + std::to_string(i) +
-                      "] has no non-negative integer anim_frame");
+                      "] has no anim_frame in 0..2147483647");
     map.anim_frame.push_back(r["anim_frame"].get<int>());
   }
   return map;

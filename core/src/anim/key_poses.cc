@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/json_format.h"
+#include "base/json_int.h"
 #include "keyanim/base/file_util.h"
 
 namespace keyanim {
@@ -78,10 +79,10 @@ Result<KeyPoses> KeyPosesFromJsonText(const std::string& text, const std::string
           const int sj = skeleton.Find(named.joint_names[i]);
           if (sj >= 0) pose[i].translation = skeleton.rest_local[sj].translation;
         }
-      entry_of_frame[k.at("frame").get<int>()] = static_cast<int>(e);
+      entry_of_frame[internal::JsonInt(k.at("frame"), "frame")] = static_cast<int>(e);
       named.clip.frames.push_back(std::move(pose));
     }
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {
     return DataLoss(name + ": malformed key poses: " + e.what());
   }
   KEYANIM_ASSIGN_OR_RETURN(Clip clip, MatchClipToSkeleton(named, skeleton, rig_name));

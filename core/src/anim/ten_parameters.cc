@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/json_format.h"
+#include "base/json_int.h"
 #include "keyanim/base/file_util.h"
 
 namespace keyanim {
@@ -30,13 +31,13 @@ Result<TenParameters> ReadTenParameters(const std::string& path) {
   TenParameters t;
   t.source_path = path;
   try {
-    if (j.at("version").get<int>() != 1)
+    if (internal::JsonInt(j.at("version"), "version") != 1)
       return DataLoss(name + ": unsupported keyanim.params version");
     t.rig_path = j.value("rig", "");
     KEYANIM_ASSIGN_OR_RETURN(t.blend, ParseBlendSpace(j.at("blend").get<std::string>()));
     t.fps = j.at("fps").get<double>();
     t.pelvis_joint = j.at("pelvis_joint").get<std::string>();
-    t.key_frames = j.at("key_frames").get<std::vector<int>>();
+    t.key_frames = internal::JsonIntArray(j.at("key_frames"), "key_frames");
     const auto& rows = j.at("params");
     const int cols = 6 + t.num_keys();
     t.params.resize(static_cast<int>(rows.size()), cols);
@@ -48,7 +49,7 @@ Result<TenParameters> ReadTenParameters(const std::string& path) {
       for (int c = 0; c < cols; ++c) t.params(f, c) = rows[f][c].get<double>();
     }
     t.key_poses_json = j.at("key_poses").dump();
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {
     return DataLoss(name + ": malformed params file: " + e.what());
   }
   KEYANIM_RETURN_IF_ERROR(t.Validate());
@@ -61,8 +62,8 @@ Result<std::vector<int>> ReadKeyFramesJson(const std::string& path) {
   if (j.is_discarded() || !internal::HasJsonFormat(j, "keyanim.keys"))
     return DataLoss(path + ": not a keyanim.keys JSON file");
   try {
-    return j.at("keys").get<std::vector<int>>();
-  } catch (const nlohmann::json::exception& e) {
+    return internal::JsonIntArray(j.at("keys"), "keys");
+  } catch (const std::exception& e) {
     return DataLoss(path + ": malformed keys: " + e.what());
   }
 }

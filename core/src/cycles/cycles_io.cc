@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/json_format.h"
+#include "base/json_int.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/cycles/cycles.h"
 
@@ -81,15 +82,15 @@ json AnalysisJson(const CycleAnalysis& a) {
 // Throws json exceptions (or runtime_error) on a malformed block.
 CycleAnalysis ParseAnalysis(const json& j) {
   CycleAnalysis a;
-  a.num_frames = j.at("num_frames").get<int>();
-  a.num_dims = j.at("num_dims").get<int>();
+  a.num_frames = internal::JsonInt(j.at("num_frames"), "num_frames", 0);
+  a.num_dims = internal::JsonInt(j.at("num_dims"), "num_dims", 0);
   a.fps = j.at("fps").get<double>();
   a.period.period = j.at("period_frames").get<double>();
-  a.period.lag = j.at("period_lag").get<int>();
+  a.period.lag = internal::JsonInt(j.at("period_lag"), "period_lag");
   a.period.difference = ToVector(j.at("difference"));
-  a.starts = j.at("starts").get<std::vector<int>>();
+  a.starts = internal::JsonIntArray(j.at("starts"), "starts");
   a.ends = j.at("ends").get<std::vector<double>>();
-  a.length = j.at("length").get<int>();
+  a.length = internal::JsonInt(j.at("length"), "length");
   const Eigen::Index d = a.num_dims;
   for (const auto& c : j.at("cycles")) a.cycles.push_back(ToMatrix(c, d));
   a.mean = ToMatrix(j.at("mean"), d);
@@ -103,7 +104,7 @@ CycleAnalysis ParseAnalysis(const json& j) {
   a.dynamics.b = ToVector(dyn.at("b"));
   a.dynamics.noise_cov = ToMatrix(dyn.at("noise_cov"), d);
   a.dynamics.r2 = dyn.at("r2").get<double>();
-  a.dynamics.num_pairs = dyn.at("num_pairs").get<int>();
+  a.dynamics.num_pairs = internal::JsonInt(dyn.at("num_pairs"), "num_pairs");
   return a;
 }
 
@@ -145,7 +146,7 @@ Result<CycleFile> LoadCycleFile(const std::string& path) {
     const json j = json::parse(text);
     if (!internal::HasJsonFormat(j, kFormat))
       return DataLoss(path + ": not a keyanim cycles file (format is not \"keyanim-cycles\")");
-    if (j.value("version", 0) != kVersion)
+    if (!j.contains("version") || internal::JsonInt(j.at("version"), "version") != kVersion)
       return DataLoss(path + ": unsupported cycles file version");
     f.pcs = ParseAnalysis(j);
     if (j.contains("parameters")) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/json_format.h"
+#include "base/json_int.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/image.h"
 
@@ -182,17 +183,11 @@ namespace {
 // An integer field in [lo, hi]; a float, a string or an out-of-range number is
 // refused here, before anything is sized from it.
 Result<int64_t> IntField(const json& j, const char* key, int64_t lo, int64_t hi) {
-  const json& v = j.at(key);
-  if (!v.is_number_integer()) return DataLoss(std::string("field '") + key + "' is not an integer");
-  // Unsigned values above INT64_MAX are out of range whatever the bound is.
-  if (v.is_number_unsigned() && v.get<uint64_t>() > static_cast<uint64_t>(hi))
-    return DataLoss(std::string("field '") + key + "' is " + v.dump() + ", outside " +
-                    std::to_string(lo) + ".." + std::to_string(hi));
-  const int64_t x = v.get<int64_t>();
-  if (x < lo || x > hi)
-    return DataLoss(std::string("field '") + key + "' is " + std::to_string(x) + ", outside " +
-                    std::to_string(lo) + ".." + std::to_string(hi));
-  return x;
+  try {
+    return internal::JsonInt<int64_t>(j.at(key), key, lo, hi);
+  } catch (const internal::JsonIntError& e) {
+    return DataLoss(e.what());
+  }
 }
 
 // One array of the .bin: its shape is checked against the .bin's size (and a
@@ -253,7 +248,7 @@ Status ReadHeader(const json& j, AnalysisModel* m) {
 Status ReadModel(const std::string& path, const json& j, AnalysisModel* m) {
   if (!internal::HasJsonFormat(j, "keyanim-analysis-model"))
     return DataLoss(path + ": not a keyanim analysis model (format field)");
-  if (j.value("version", 0) != 1)
+  if (!j.contains("version") || internal::JsonInt(j.at("version"), "version") != 1)
     return DataLoss(path + ": unsupported model version " + j.value("version", json(0)).dump());
   KEYANIM_RETURN_IF_ERROR(ReadHeader(j, m).WithContext(path));
   const std::string bin_path =
@@ -280,7 +275,7 @@ Result<AnalysisModel> LoadAnalysisModel(const std::string& path) {
   try {
     const json j = json::parse(text);
     KEYANIM_RETURN_IF_ERROR(ReadModel(path, j, &m));
-  } catch (const json::exception& e) {
+  } catch (const std::exception& e) {
     return DataLoss(path + ": bad model JSON: " + e.what());
   }
   return m;

@@ -1,5 +1,6 @@
 // clip.json reader. The clips were rendered by Blender in its Z-up world; the
 // rigs live in glTF's Y-up axes, which are keyanim's model space.
+#include "base/json_int.h"
 #include "keyanim/render/clip_camera.h"
 
 #include <cmath>
@@ -50,16 +51,16 @@ Result<ClipCameras> ReadClipCameras(const std::string& path) {
     out.source_glb = j.value("source_glb", "");
     out.animation = j.at("animation").get<std::string>();
     out.fps = j.value("fps", 30.0);
-    out.width = j.at("width").get<int>();
-    out.height = j.at("height").get<int>();
+    out.width = internal::JsonInt(j.at("width"), "width");
+    out.height = internal::JsonInt(j.at("height"), "height");
     const nlohmann::json& model = j.at("camera_model");
     if (model.value("type", "pinhole") != "pinhole")
       return InvalidArgument(path + ": camera_model.type is not 'pinhole'");
     const double focal = model.at("focal_px").get<double>();
     for (const nlohmann::json& r : j.at("records")) {
       ClipCameraRecord rec;
-      rec.index = r.at("index").get<int>();
-      rec.anim_frame = r.at("anim_frame").get<int>();
+      rec.index = internal::JsonInt(r.at("index"), "index");
+      rec.anim_frame = internal::JsonInt(r.at("anim_frame"), "anim_frame");
       rec.root_offset = ReadVec3(r.at("root_offset_gltf"));
       const nlohmann::json& c = r.at("camera");
       rec.camera.width = out.width;
@@ -77,7 +78,7 @@ Result<ClipCameras> ReadClipCameras(const std::string& path) {
                                ": non-finite root_offset_gltf");
       out.records.push_back(std::move(rec));
     }
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {
     return InvalidArgument(path + ": not a valid clip.json (" + e.what() + ")");
   }
   if (out.records.empty()) return InvalidArgument(path + ": no records");

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/json_format.h"
+#include "base/json_int.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/base/staged_dir.h"
 #include "keyanim/video/silhouettes.h"
@@ -56,28 +57,33 @@ Status FromJson(const json& j, const std::string& file, Silhouettes* s) {
   if (!internal::HasJsonFormat(j, kFormat))
     return DataLoss(file + ": not a keyanim silhouettes file (format is not '" +
                     std::string(kFormat) + "')");
-  if (j.value("version", 0) != kVersion)
-    return DataLoss(file + ": unsupported version " + std::to_string(j.value("version", 0)));
+  if (!j.contains("version") || !j.at("version").is_number_integer() ||
+      internal::JsonInt<int64_t>(j.at("version"), "version") != kVersion)
+    return DataLoss(file + ": unsupported version " + j.value("version", json()).dump());
   s->source = j.at("source").get<std::string>();
   KEYANIM_ASSIGN_OR_RETURN(s->method, ParseMethod(j.at("method").get<std::string>()));
   s->background = j.value("background", "");
-  s->width = j.at("width"), s->height = j.at("height");
-  s->frame_width = j.at("frame_width"), s->frame_height = j.at("frame_height");
+  using internal::JsonInt;
+  s->width = JsonInt(j.at("width"), "width"), s->height = JsonInt(j.at("height"), "height");
+  s->frame_width = JsonInt(j.at("frame_width"), "frame_width");
+  s->frame_height = JsonInt(j.at("frame_height"), "frame_height");
   s->crop_width = j.at("crop_width"), s->crop_height = j.at("crop_height");
   s->blur_sigma = j.at("blur_sigma");
   for (const json& f : j.at("frames")) {
     SilhouetteFrame r;
     r.centroid_x = f.at("centroid").at(0), r.centroid_y = f.at("centroid").at(1);
-    r.box_x = f.at("box").at(0), r.box_y = f.at("box").at(1);
-    r.box_width = f.at("box").at(2), r.box_height = f.at("box").at(3);
-    r.area = f.at("area");
+    const json& box = f.at("box");
+    r.box_x = JsonInt(box.at(0), "box"), r.box_y = JsonInt(box.at(1), "box");
+    r.box_width = JsonInt(box.at(2), "box"), r.box_height = JsonInt(box.at(3), "box");
+    r.area = JsonInt<int64_t>(f.at("area"), "area", 0);
     r.camera_x = f.at("camera_offset").at(0), r.camera_y = f.at("camera_offset").at(1);
     // Absent in files written before it was recorded: no doubt recorded.
     r.confidence = f.value("confidence", 1.0);
     s->frames.push_back(r);
   }
-  if (j.at("count").get<size_t>() != s->frames.size())
-    return DataLoss(file + ": count says " + std::to_string(j.at("count").get<size_t>()) +
+  const int64_t count = JsonInt<int64_t>(j.at("count"), "count", 0);
+  if (count != static_cast<int64_t>(s->frames.size()))
+    return DataLoss(file + ": count says " + std::to_string(count) +
                     " frames, the list holds " + std::to_string(s->frames.size()));
   return Status::Ok();
 }
@@ -107,7 +113,7 @@ Result<Silhouettes> ReadSilhouettes(const std::string& dir) {
   Silhouettes s;
   try {
     KEYANIM_RETURN_IF_ERROR(FromJson(json::parse(text), file, &s));
-  } catch (const json::exception& e) {
+  } catch (const std::exception& e) {
     return DataLoss(file + ": " + e.what());
   }
   for (size_t i = 0; i < s.frames.size(); ++i) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/segmentation.h"
@@ -160,6 +161,33 @@ TEST(Silhouettes, WriteReadRoundTrip) {
   // No staging folder left behind.
   for (const auto& e : fs::directory_iterator(fs::path(dir).parent_path()))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// A box corner written as a huge float (a damaged or hostile file) is refused
+// with the file and the field named; converting it to int would be undefined.
+TEST(Silhouettes, ReadRefusesAFloatWhereAnIntegerBelongs) {
+  Silhouettes s;
+  s.source = "x.mp4", s.method = SilhouetteMethod::kPan, s.width = 8, s.height = 4;
+  s.frame_width = 32, s.frame_height = 16, s.crop_width = 16, s.crop_height = 8;
+  Image im = Image::Zeros(8, 4, 1);
+  im.at(1, 1) = 200;
+  s.images.push_back(im);
+  s.frames.push_back({1, 1, 3, 4, 10, 5, 40, 0, 0});
+  const std::string dir = testing::TempDir("sil_float_box") + "/out";
+  ASSERT_TRUE(WriteSilhouettes(s, dir).ok());
+  const std::string json_path = dir + "/silhouettes.json";
+  std::ifstream in(json_path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const size_t box = text.find("\"box\"");
+  ASSERT_NE(box, std::string::npos);
+  const size_t first = text.find('3', box);  // the box's x, 3
+  text.replace(first, 1, "2.9e113");
+  std::ofstream(json_path) << text;
+  Result<Silhouettes> r = ReadSilhouettes(dir);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().message(),
+            json_path + ": field 'box' is 2.9e+113, not an integer");
 }
 
 TEST(Silhouettes, ValidateCatchesMismatchedSizes) {
