@@ -1,15 +1,24 @@
 #!/usr/bin/env bash
 # CI smoke of the fuzz targets: builds them with clang + ASan + UBSan in a
-# build dir of their own (${FUZZ_BUILD_DIR:-build-fuzz}) and runs each for
-# ${FUZZ_SMOKE_SECONDS:-30} s from the seed corpus. Fails on the first target
-# that finds a crash, leak, hang or memory blow-up; its input is left in
-# build-fuzz/findings/<target>/.
+# build dir of their own (${FUZZ_BUILD_DIR:-build-fuzz}) and runs each from
+# the seed corpus alone (a fresh corpus folder every time) for a fixed number
+# of inputs, about 30 s of this project's 2-core machine, capped at
+# ${FUZZ_SMOKE_SECONDS:-60} s. A fixed seed and a fixed count make the smoke
+# replay the same inputs on every machine: a time budget alone let a faster
+# machine reach inputs no one had run here. Fails on the first target that
+# finds a crash, leak, hang or memory blow-up; its input is left in
+# build-fuzz/findings/<target>/. FUZZ_SMOKE_SCALE=2 doubles every count.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
-SECS=${FUZZ_SMOKE_SECONDS:-30}
+SECS=${FUZZ_SMOKE_SECONDS:-60}
+SCALE=${FUZZ_SMOKE_SCALE:-1}
 TARGETS=(rig_glb rig_fbx rig_dae model keyposes_csv keyposes_json params keys cycles clip script
          cli)
+# Inputs per target, measured as about 30 s each on the reference machine.
+declare -A RUNS=([rig_glb]=1500 [rig_fbx]=300 [rig_dae]=400 [model]=60000 [keyposes_csv]=60000
+                 [keyposes_json]=80000 [params]=70000 [keys]=100000 [cycles]=60000
+                 [clip]=60000 [script]=60000 [cli]=60000)
 start=$(date +%s)
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DKEYANIM_BUILD_FUZZERS=ON \
@@ -24,12 +33,14 @@ echo "fuzz_smoke: built ${#fuzzers[@]} fuzzers in $((built - start)) s"
 for t in "${TARGETS[@]}"; do
   log=$BUILD/findings/$t.log
   mkdir -p "$BUILD/findings"
-  # A fixed seed: the same mutations on every run, so the smoke does not flake.
-  if ! FUZZ_REBUILD=0 scripts/fuzz.sh "$t" "$SECS" -seed=1 >"$log" 2>&1; then
+  corpus=$BUILD/smoke_corpus
+  rm -rf "${corpus:?}/$t"
+  if ! FUZZ_REBUILD=0 FUZZ_CORPUS_DIR=$corpus scripts/fuzz.sh "$t" "$SECS" -seed=1 \
+      -runs=$((RUNS[$t] * SCALE)) >"$log" 2>&1; then
     echo "fuzz_smoke: $t FAILED (see $log, input in $BUILD/findings/$t/)" >&2
     tail -n 30 "$log" >&2
     exit 1
   fi
-  echo "fuzz_smoke: $t ok: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}') runs in $SECS s"
+  echo "fuzz_smoke: $t ok: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}') runs in $(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | awk '{print $5}') s"
 done
 echo "fuzz_smoke: all ${#TARGETS[@]} targets clean in $(($(date +%s) - start)) s"
