@@ -8,6 +8,6 @@ set_tests_properties(cli.keys.suggest PROPERTIES PASS_REGULAR_EXPRESSION "-- PAS
 # --estimator only matters to --suggest: alone it is refused, not ignored.
 add_test(NAME cli.keys.estimator_without_suggest
   COMMAND ${CMAKE_COMMAND} -DEXE=${KEYANIM_EXE}
-          "-DARGS=keys;${PROJECT_SOURCE_DIR}/assets/clips/horse_breed_gallop_plate/no_model.json;--estimator;phase"
+          "-DARGS=keys;${PROJECT_SOURCE_DIR}/assets/clips/horse_breed_gallop_plate/no_model.json;--estimator;rbf"
           "-DEXPECT=keys: --estimator goes with --suggest \\(the criteria choose keys without weights\\)"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/expect_error.cmake)

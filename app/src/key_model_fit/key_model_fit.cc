@@ -1,15 +1,27 @@
 #include "keyanim/app/key_model_fit.h"
 
+#include <fmt/format.h>
+
 #include "keyanim/app/model_input.h"
 #include "keyanim/weights/weight_estimator.h"
 
 namespace keyanim::app {
+
+const char* WeightSourceName(WeightSource source) {
+  switch (source) {
+    case WeightSource::kRbf: return "rbf";
+    case WeightSource::kPhase: return "phase";
+    case WeightSource::kKeyModel: break;
+  }
+  return "key-model";
+}
 
 Result<FittedKeyModel> FitKeyModel(const Eigen::MatrixXd& projections, double fps,
                                    const std::vector<int>& keys, const FitOptions& options) {
   KeyModelOptions km;
   km.variant = options.variant;
   KeyWeights w;
+  std::string fallback;
   if (options.estimator == WeightSource::kKeyModel) {
     KEYANIM_ASSIGN_OR_RETURN(w, ComputeKeyWeights(projections, keys, km));
   } else {
@@ -17,15 +29,18 @@ Result<FittedKeyModel> FitKeyModel(const Eigen::MatrixXd& projections, double fp
     eo.estimator =
         options.estimator == WeightSource::kRbf ? WeightEstimator::kRbf : WeightEstimator::kPhase;
     eo.key_model = km;
-    // A clip without a gait period gets no silent fallback: say so.
-    eo.phase_fallback = false;
+    // A clip without a gait period falls back to the affine key model; the
+    // note travels to the hosts, which print it.
+    eo.phase_fallback = true;
     KEYANIM_ASSIGN_OR_RETURN(WeightEstimate e, EstimateWeights(projections, keys, eo));
     w.weights = std::move(e.weights);
     w.condition = e.condition;
+    if (e.used != eo.estimator) fallback = std::move(e.note);
   }
   FittedKeyModel m;
-  m.estimator = options.estimator;
-  m.variant = options.variant;
+  m.estimator = fallback.empty() ? options.estimator : WeightSource::kKeyModel;
+  m.note = std::move(fallback);
+  m.variant = fallback.empty() ? options.variant : KeyModelVariant::kAffine;
   m.blend = options.blend;
   m.fourier = options.fourier;
   m.keys = keys;
@@ -41,6 +56,13 @@ Result<FittedKeyModel> FitKeyModel(const AnalysisModel& analysis, const std::vec
   KEYANIM_ASSIGN_OR_RETURN(FittedKeyModel m, FitKeyModel(in.projections, in.fps, keys, options));
   m.fourier = options.fourier && analysis.filtered_trajectories.size() > 0;
   return m;
+}
+
+std::string WeightsSummary(const FittedKeyModel& fit) {
+  if (fit.estimator != WeightSource::kKeyModel)
+    return WeightSourceName(fit.estimator);
+  return fmt::format("{} key model, condition number {:.3g}", KeyModelVariantName(fit.variant),
+                     fit.condition);
 }
 
 PoseTarget TargetOf(const Rig& rig) {

@@ -108,7 +108,7 @@ Status Suggest(const KeysOptions& o, const Eigen::MatrixXd& p, const std::vector
   if (!s.ok()) return s.status().WithContext(BaseName(o.model));
   const std::vector<int> order = FramesToCheck(*s, keys);
   const bool fallback = s->used != EstimatorOf(o.estimator, o.variant);
-  const std::string estimator = WeightsName(o.estimator, o.variant);
+  const std::string estimator = WeightsName(s->used);
   (*out)["suggest"] = {{"frame", s->frame},
                        {"estimator", estimator},
                        {"fallback", fallback},
@@ -143,7 +143,9 @@ Status KeysOptions::Validate() const {
   if (max_count < 1) return InvalidArgument("keys: --max-count must be at least 1");
   if (!current.empty() && !suggest)
     return InvalidArgument("keys: --keys (the current keys) goes with --suggest");
-  if (estimator != WeightSource::kKeyModel && !suggest)
+  // The default cannot be told from a repeated --estimator phase; any other
+  // estimator without --suggest would be ignored, which is refused.
+  if (estimator != kDefaultEstimator && !suggest)
     return InvalidArgument(
         "keys: --estimator goes with --suggest (the criteria choose keys "
         "without weights)");

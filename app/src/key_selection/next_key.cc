@@ -16,6 +16,16 @@ const char* WeightsName(WeightSource source, KeyModelVariant variant) {
   return variant == KeyModelVariant::kLinear ? "linear key model" : "affine key model";
 }
 
+const char* WeightsName(WeightEstimator used) {
+  switch (used) {
+    case WeightEstimator::kLinear: return "linear key model";
+    case WeightEstimator::kAffine: return "affine key model";
+    case WeightEstimator::kRbf: return "rbf";
+    case WeightEstimator::kPhase: break;
+  }
+  return "phase";
+}
+
 Result<NextKeySuggestion> SuggestNextKeyFor(const Eigen::MatrixXd& projections,
                                             const std::vector<int>& keys, WeightSource source,
                                             KeyModelVariant variant) {

@@ -42,14 +42,16 @@ Result<PredictResult> RunPredict(const PredictOptions& o) {
   if (!prediction.ok()) return prediction.status().WithContext(BaseName(o.model));
   PredictionFileOptions fo;
   fo.bvh_order = o.bvh_order;
-  fo.provenance = {o.rig, o.model, o.poses.path, KeyModelVariantName(o.fit.variant)};
+  fo.provenance = {o.rig, o.model, o.poses.path, KeyModelVariantName(fit->variant),
+                   WeightSourceName(fit->estimator)};
   fo.condition = fit->condition;
   KEYANIM_ASSIGN_OR_RETURN(r.written, WritePredictionFiles(o.out, rig, *prediction, poses, fo));
   r.frames = static_cast<int>(model.projections.rows());
   r.keys = poses.num_keys();
   r.condition = fit->condition;
-  r.messages.Info(fmt::format("predicted {} frames from {} keys (condition number {:.3g})",
-                              r.frames, r.keys, r.condition));
+  if (!fit->note.empty()) r.messages.Info("note: " + fit->note);
+  r.messages.Info(fmt::format("predicted {} frames from {} keys (weights: {})", r.frames, r.keys,
+                              WeightsSummary(*fit)));
   for (const std::string& f : r.written) r.messages.Info("wrote " + f);
   return r;
 }

@@ -165,7 +165,10 @@ Status AddPrediction(const RunOptions& o, const RunFolder& folder, const Rig& ri
   KEYANIM_ASSIGN_OR_RETURN(Prediction prediction, Predict(fit, TargetOf(rig), poses));
   PredictionFileOptions fo;
   // The projections came from the video itself: it is the prediction's source.
-  fo.provenance = {o.rig, o.video, o.poses.path, KeyModelVariantName(o.fit.variant)};
+  fo.provenance = {o.rig, o.video, o.poses.path, KeyModelVariantName(fit.variant),
+                   WeightSourceName(fit.estimator)};
+  if (!fit.note.empty()) messages->Info("note: " + fit.note);
+  messages->Info("weights: " + WeightsSummary(fit));
   fo.condition = fit.condition;
   KEYANIM_ASSIGN_OR_RETURN(
       std::vector<std::string> written,
@@ -187,7 +190,7 @@ void AddFramesToCheck(const RunOptions& o, const ModelInput& model, const std::v
   r->messages.Info(
       Sprintf("frames to check (%s weights, largest silhouette residual): %s; one "
               "more key would help most at frame %d (keyanim keys --suggest)",
-              WeightsName(o.fit.estimator, o.fit.variant), FormatKeys(r->frames_to_check).c_str(),
+              WeightsName(s->used), FormatKeys(r->frames_to_check).c_str(),
               s->frame));
 }
 

@@ -112,6 +112,7 @@ Result<KeyPrediction> PredictFromTruthKeys(const ClipData& d, const Eigen::Matri
 Result<double> KeyError(const ClipData& d, const Eigen::MatrixXd& p, const std::vector<int>& keys,
                         const std::string& variant, const std::string& blend) {
   FitOptions fo;
+  fo.estimator = WeightSource::kKeyModel;  // the study's tables are of its key model
   KEYANIM_ASSIGN_OR_RETURN(KeyPrediction k, PredictFromTruthKeys(d, p, keys, variant, blend, &fo));
   double sum = 0;
   int count = 0;
@@ -141,6 +142,7 @@ Result<SpanFloorComparison> KeyFloorPerJoint(const ClipData& d, const Eigen::Mat
                                              const std::vector<int>& keys,
                                              const std::string& variant, const std::string& blend) {
   FitOptions fo;
+  fo.estimator = WeightSource::kKeyModel;  // the study's tables are of its key model
   KEYANIM_ASSIGN_OR_RETURN(KeyPrediction k, PredictFromTruthKeys(d, p, keys, variant, blend, &fo));
   KEYANIM_ASSIGN_OR_RETURN(EvaluationReport achieved,
                            EvaluateAnimation(d.rig.skeleton, k.predicted.clip, d.truth));

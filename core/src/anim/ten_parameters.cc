@@ -76,6 +76,7 @@ std::string TenParametersJson(const Prediction& p, const KeyPoses& keys, const S
   j["rig"] = provenance.rig;
   j["model"] = provenance.source;
   j["variant"] = provenance.variant;
+  if (!provenance.estimator.empty()) j["estimator"] = provenance.estimator;
   j["blend"] = BlendSpaceName(p.layout.blend);
   j["fps"] = p.clip.fps;
   j["frames"] = p.weights.rows();

@@ -32,8 +32,9 @@ auto KeyModelFlags(app::FitOptions O::*fit) {
   using F = app::FitOptions;
   return [=](OptionsBinder<O>& b) {
     b.Flag("estimator", fit, &F::estimator,
-           "Weights from: key-model (the study's, --variant), rbf or phase (gait-phase "
-           "interpolation; docs/weights.md)",
+           "Weights from: phase (gait-phase interpolation; the affine key model on a clip "
+           "without a gait period), key-model (the study's, --variant) or rbf; "
+           "docs/weights.md compares them",
            kShowDefault)
         .Flag("variant", fit, &F::variant, "Key model: linear (the study's) or affine",
               kShowDefault)

@@ -178,8 +178,10 @@ class PredictCommand : public NodeMemberCommand<std::optional<FittedKeyModel>> {
         MakeFlag("b", "blend", ArgType::kString, "rotation blend",
                  BlendSpaceName(app::kDefaultBlend), {"quaternion", "euler", "logmap"});
     FlagSpec estimator = MakeFlag("es", "estimator", ArgType::kString,
-                                  "weights from: keyModel (the study's), rbf or phase",
-                                  "keyModel", {"keyModel", "rbf", "phase"});
+                                  "weights from: phase (gait-phase interpolation; the affine "
+                                  "key model on a clip without a gait period), keyModel (the "
+                                  "study's) or rbf",
+                                  "phase", {"phase", "keyModel", "rbf"});
     s.SetDescription("fit keyModel1's key model: every frame's weights over the key poses")
         .AddFlag(estimator)
         .AddFlag(variant)
@@ -211,10 +213,10 @@ class PredictCommand : public NodeMemberCommand<std::optional<FittedKeyModel>> {
       return FailedPrecondition("-fourier: the analysis has no filtered trajectories (-noFilter)");
     Result<FittedKeyModel> fitted = FitKeyModel(*node->analysis(), node->keys(), fo);
     if (!fitted.ok()) return fitted.status().WithContext(node->analysis()->source_folder);
-    SetResult(fmt::format("{} frames, {} keys ({}, {}): condition number {:.6g}",
-                          fitted->num_frames(), fitted->keys.size(),
-                          KeyModelVariantName(fo.variant), BlendSpaceName(fo.blend),
-                          fitted->condition));
+    SetResult(fmt::format("{} frames, {} keys ({}, {}): {}{}", fitted->num_frames(),
+                          fitted->keys.size(), app::WeightSourceName(fitted->estimator),
+                          BlendSpaceName(fo.blend), app::WeightsSummary(*fitted),
+                          fitted->note.empty() ? "" : " (note: " + fitted->note + ")"));
     return Apply(host, std::move(*fitted));
   }
 };

@@ -37,7 +37,8 @@ json PageData(const std::string& html_path) {
 }
 
 // keyanim run on the sample, as the README demo does, into DIR.
-Status RunSample(const std::string& dir, BlendSpace blend) {
+Status RunSample(const std::string& dir, BlendSpace blend,
+                 WeightSource estimator = app::kDefaultEstimator) {
   const std::string assets = testing::AssetsDir();
   RunOptions o;
   o.video = assets + kClip + "/clip.mp4";
@@ -46,6 +47,7 @@ Status RunSample(const std::string& dir, BlendSpace blend) {
   o.poses.frame_map = assets + kClip + "/clip.json";
   o.out_dir = dir;
   o.fit.blend = blend;
+  o.fit.estimator = estimator;
   return RunRun(o).status();
 }
 
@@ -169,13 +171,13 @@ TEST_F(ReportTruth, JointErrorsAreTheEvaluateCommands) {
   EXPECT_GT(je["mean_joint_error_deg"].get<double>(), 0.1);  // a prediction, not the truth
 }
 
-// Fig. 4.14 blends Euler angles. A run that blends Euler angles too predicts
-// the same poses at the same keys; exported to glb (float rotations), read
+// Fig. 4.14 blends Euler angles with the key model's weights. A run that uses
+// both too predicts the same poses at the same keys; exported to glb (float rotations), read
 // back and evaluated, its study |Euler| error is fig. 4.14's condition error
 // at the run's 4 keys: two separate computations of one number.
 TEST(ReportTruthEuler, KeyCountErrorAtTheRunsKeysIsTheEvaluatedError) {
   const std::string dir = testing::TempDir("run_euler");
-  ASSERT_TRUE(RunSample(dir, BlendSpace::kEuler).ok());
+  ASSERT_TRUE(RunSample(dir, BlendSpace::kEuler, WeightSource::kKeyModel).ok());
   const json d = PageData(dir + "/report.html");
   ASSERT_TRUE(d.contains("error_vs_keys") && d.contains("joint_errors"));
   const double fig = d["error_vs_keys"]["criteria"]["condition"]["error"][3].get<double>();

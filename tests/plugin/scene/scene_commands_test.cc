@@ -20,6 +20,7 @@
 #include "keyanim/anim/ten_parameters.h"
 #include "keyanim/app/analyze.h"
 #include "keyanim/app/evaluate.h"
+#include "keyanim/app/key_model_fit.h"
 #include "keyanim/app/predict.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
@@ -191,10 +192,10 @@ TEST(SceneCommands, EndToEndOnTheGallopSampleMatchesTheFileCommandsAndUndoes) {
   ASSERT_TRUE(rig.ok());
   auto poses = app::LoadKeyPoses({gt, "", map}, *rig, keys);
   ASSERT_TRUE(poses.ok());
-  KeyModelOptions km;
-  km.variant = KeyModelVariant::kAffine;
-  auto weights = ComputeKeyWeights(model->KeyProjections(), keys, km);
+  // The default weights: kaPredict and predict both use them.
+  auto weights = app::FitKeyModel(*model, keys, app::FitOptions());
   ASSERT_TRUE(weights.ok());
+  ASSERT_TRUE(weights->note.empty()) << weights->note;  // the sample has a gait period
   PredictOptions pr;
   pr.blend = BlendSpace::kQuaternion;
   pr.rig_size = rig->Size();

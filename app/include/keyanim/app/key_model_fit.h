@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "keyanim/anim/key_poses.h"
@@ -27,8 +28,17 @@ inline constexpr BlendSpace kDefaultBlend = BlendSpace::kQuaternion;
 // the key poses), exact at the key frames too. docs/weights.md compares them.
 enum class WeightSource { kKeyModel, kRbf, kPhase };
 
+// The default estimator, chosen by the ablation of docs/weights.md: phase has
+// the lowest mean error at every key count, on the tuning clips and on the
+// held-out ones. A clip without a gait period falls back to the affine key
+// model, and FittedKeyModel says so.
+inline constexpr WeightSource kDefaultEstimator = WeightSource::kPhase;
+
+// "key-model", "rbf", "phase": the names of the command line and of OUT.params.json.
+const char* WeightSourceName(WeightSource source);
+
 struct FitOptions {
-  WeightSource estimator = WeightSource::kKeyModel;
+  WeightSource estimator = kDefaultEstimator;
   KeyModelVariant variant = kDefaultVariant;
   BlendSpace blend = kDefaultBlend;  // how Predict() blends the key poses
   bool fourier = false;              // on the Fourier-filtered trajectories
@@ -36,7 +46,8 @@ struct FitOptions {
 
 // The fitted key model: the key weights of every frame.
 struct FittedKeyModel {
-  WeightSource estimator = WeightSource::kKeyModel;
+  // The estimator used: kKeyModel (affine) after kPhase found no gait period.
+  WeightSource estimator = kDefaultEstimator;
   KeyModelVariant variant = kDefaultVariant;
   BlendSpace blend = kDefaultBlend;
   bool fourier = false;     // fitted on the Fourier-filtered trajectories
@@ -44,18 +55,22 @@ struct FittedKeyModel {
   Eigen::MatrixXd weights;  // W, n x nc
   double condition = 0;     // condition number of the keys' design block Q_K (key model only)
   double fps = 30.0;        // frames per second of the video
+  std::string note;         // why the estimator differs from the request, else empty
   int num_frames() const { return static_cast<int>(weights.rows()); }
 };
 
 // ComputeKeyWeights (or EstimateWeights for kRbf, kPhase) on `projections`
 // (n x nv) for `keys`. Errors: keys out of range or repeated, a singular key
-// set, too few components; for kPhase a clip without a gait period.
+// set (for the key model, also after kPhase's fallback), too few components.
 Result<FittedKeyModel> FitKeyModel(const Eigen::MatrixXd& projections, double fps,
                                    const std::vector<int>& keys, const FitOptions& options);
 
 // The same on an analysis: its KeyProjections(options.fourier), at ModelFps().
 Result<FittedKeyModel> FitKeyModel(const AnalysisModel& analysis, const std::vector<int>& keys,
                                    const FitOptions& options);
+
+// "phase", "rbf" or "affine key model, condition number 12.3": for messages.
+std::string WeightsSummary(const FittedKeyModel& fit);
 
 // Where the key poses sit on the rig: what PredictFromWeights needs of it.
 struct PoseTarget {

@@ -44,9 +44,9 @@ struct KeysOptions {
   // weights of `estimator` (the key model of `variant`, rbf or phase).
   bool suggest = false;
   std::vector<int> current;
-  WeightSource estimator = WeightSource::kKeyModel;
+  WeightSource estimator = kDefaultEstimator;
   // InvalidArgument: no model, stats without reference, max_count < 1,
-  // current keys or another estimator without suggest.
+  // current keys or an estimator other than the default without suggest.
   Status Validate() const;
 };
 

@@ -15,6 +15,9 @@ namespace keyanim::app {
 WeightEstimator EstimatorOf(WeightSource source, KeyModelVariant variant);
 // "affine key model", "linear key model", "rbf", "phase".
 const char* WeightsName(WeightSource source, KeyModelVariant variant);
+// The same for the estimator a suggestion used (NextKeySuggestion::used,
+// which differs from the request after phase's fallback).
+const char* WeightsName(WeightEstimator used);
 
 // SuggestNextKey on `projections` (n x nv) for `keys` with those weights.
 Result<NextKeySuggestion> SuggestNextKeyFor(const Eigen::MatrixXd& projections,

@@ -52,6 +52,7 @@ struct TenParametersProvenance {
                                  // model, a silhouettes folder, or the video `keyanim run` read)
   std::string key_poses_source;  // "key_poses_source": the key poses' file
   std::string variant;           // "variant": the key model variant's name
+  std::string estimator;         // "estimator" (when set): where the weights came from
 };
 
 // The text of OUT.params.json ("keyanim.params", version 1, one space
