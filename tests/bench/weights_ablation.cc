@@ -23,6 +23,7 @@
 // Usage: weights_ablation [--clips a,b] [--sources exact,own] [--keys 4,8]
 //                         [--cache DIR]   (projections and keys are cached there)
 //                         [--suggest 1]
+//                         [--render 1]   (render and compare against phase, phase keys)
 //                         [--criteria a,b] [--max-combinations N]
 #include <fmt/format.h>
 
@@ -33,6 +34,7 @@
 #include <map>
 #include <sstream>
 
+#include "ablation_support.h"
 #include "keyanim/anim/evaluate.h"
 #include "keyanim/anim/ground_truth.h"
 #include "keyanim/anim/key_poses.h"
@@ -62,24 +64,6 @@ std::vector<std::string> Split(const std::string& s) {
   return out;
 }
 
-bool SaveMatrix(const std::string& path, const Eigen::MatrixXd& m) {
-  std::ofstream f(path, std::ios::binary);
-  const int64_t r = m.rows(), c = m.cols();
-  f.write(reinterpret_cast<const char*>(&r), 8).write(reinterpret_cast<const char*>(&c), 8);
-  f.write(reinterpret_cast<const char*>(m.data()), sizeof(double) * r * c);
-  return static_cast<bool>(f);
-}
-
-bool LoadMatrix(const std::string& path, Eigen::MatrixXd* m) {
-  std::ifstream f(path, std::ios::binary);
-  int64_t r = 0, c = 0;
-  if (!f.read(reinterpret_cast<char*>(&r), 8) || !f.read(reinterpret_cast<char*>(&c), 8))
-    return false;
-  if (r <= 0 || c <= 0 || r > 100000 || c > 100000) return false;
-  m->resize(r, c);
-  return static_cast<bool>(f.read(reinterpret_cast<char*>(m->data()), sizeof(double) * r * c));
-}
-
 struct ClipTruth {
   Rig rig;
   Clip truth;
@@ -100,13 +84,9 @@ Result<ClipTruth> LoadTruth(const fs::path& clip_dir, int* n) {
 }
 
 // As keyanim study: exact masks through background subtraction against black,
-// or keyanim's own segmentation of clip.mp4; every non-degenerate component.
-Result<Eigen::MatrixXd> Projections(const fs::path& clip_dir, const std::string& source,
-                                    const fs::path& cache) {
-  const std::string cached =
-      (cache / (clip_dir.filename().string() + "." + source + ".bin")).string();
-  Eigen::MatrixXd p;
-  if (LoadMatrix(cached, &p)) return p;
+// or keyanim's own segmentation of clip.mp4. Caches the crops (n x W*H).
+Result<Silhouettes> Extract(const fs::path& clip_dir, const std::string& source,
+                            const fs::path& cache) {
   SilhouetteOptions so;
   std::string input = (clip_dir / "clip.mp4").string();
   if (source == "exact") {
@@ -119,12 +99,36 @@ Result<Eigen::MatrixXd> Projections(const fs::path& clip_dir, const std::string&
     so.suppress_shadows = false;
   }
   KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, ExtractSilhouettes(input, so));
+  SaveMatrix((cache / (clip_dir.filename().string() + "." + source + ".crops.bin")).string(),
+             SilhouetteMatrix(s));
+  return s;
+}
+
+// Every non-degenerate component's projections.
+Result<Eigen::MatrixXd> Projections(const fs::path& clip_dir, const std::string& source,
+                                    const fs::path& cache) {
+  const std::string cached =
+      (cache / (clip_dir.filename().string() + "." + source + ".bin")).string();
+  Eigen::MatrixXd p;
+  if (LoadMatrix(cached, &p)) return p;
+  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, Extract(clip_dir, source, cache));
   const Eigen::MatrixXd x = SilhouetteMatrix(s);
   AnalysisOptions ao;
   ao.pca.energy_fraction = 1.0;
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, AnalyzeFrames(x, s.width, s.height, ao));
   SaveMatrix(cached, model.trajectories);
   return model.trajectories;
+}
+
+// The observed crops (SilhouetteOptions' default 96 x 48, sigma 1.5).
+Result<Eigen::MatrixXd> Crops(const fs::path& clip_dir, const std::string& source,
+                              const fs::path& cache) {
+  Eigen::MatrixXd x;
+  if (LoadMatrix((cache / (clip_dir.filename().string() + "." + source + ".crops.bin")).string(),
+                 &x))
+    return x;
+  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, Extract(clip_dir, source, cache));
+  return SilhouetteMatrix(s);
 }
 
 Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
@@ -479,6 +483,20 @@ int main(int argc, char** argv) {
                           const Eigen::MatrixXd& p) {
                         CriteriaRows(clip, source, d, p, key_counts, criteria, cache,
                                      max_combinations);
+                      });
+    return 0;
+  }
+  if (args.count("--render")) {
+    std::printf(
+        "| clip | source | keys (phase criterion) | proxy | floor | phase | **render** | render / floor | "
+        "IoU phase → render | view yaw / pitch, key IoU | time (silhouettes) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
+    ForEachClipSource(clips, sources, data, cache, /*report=*/true,
+                      [&](const std::string& clip, const std::string& source, const ClipTruth& d,
+                          const Eigen::MatrixXd& p) {
+                        Result<Eigen::MatrixXd> x = Crops(data / "clips" / clip, source, cache);
+                        if (x.ok())
+                          RenderRows(clip, source, d.rig, d.truth, p, *x, CropGrid{}, key_counts);
                       });
     return 0;
   }

@@ -1,0 +1,93 @@
+// Render-and-compare key weights (docs/weights.md, issue 12 item 2): the
+// study's own perspective, an image generator in the loop. The blended pose
+// of each frame is rendered with the rig's ellipsoid proxies
+// (proxy_silhouette.h) and compared with the observed silhouette.
+//
+//  1. The view (orthographic: yaw, pitch, scale) is fitted once per clip at
+//     the key frames, where the animator's poses are exact: the mean soft IoU
+//     of the rendered key poses against the observed key silhouettes, over a
+//     yaw x pitch grid, the scale from the silhouettes' areas, then refined by
+//     coordinate search.
+//  2. Each non-key frame's weights start from `start` (the phase estimator's,
+//     typically) and are moved, along e_a - e_b (so the row sum is kept), to
+//     maximise   IoU(render(w), observed)
+//              - prior_weight  * |w - start_f|^2
+//              - smooth_weight * |(w - start_f) - (w_{f-1} - start_{f-1})|^2
+//     by pattern search with halving steps, frames in increasing order (the
+//     smoothness term sees the previous frame's result). Key frames keep
+//     their one-hot rows exactly. Deterministic: no randomness, fixed order.
+//
+// Silhouettes alone leave weights ambiguous (legs swap, many blends cast the
+// same shadow), hence the prior towards the start.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "keyanim/anim/key_poses.h"
+#include "keyanim/anim/pose_blend.h"
+#include "keyanim/base/status.h"
+#include "keyanim/rig/pieces.h"
+#include "keyanim/rig/skeleton.h"
+#include "keyanim/weights/proxy_silhouette.h"
+
+namespace keyanim {
+
+struct RenderCompareOptions {
+  ProxyGeometry geometry = ProxyGeometry::kPieces;
+  CropGrid grid;  // must match the observed silhouettes (Silhouettes width, height, blur_sigma)
+  BlendSpace blend = BlendSpace::kQuaternion;  // as the prediction blends
+  double rig_size = 1;                         // Rig::Size(), for the pose layout
+  // View search at the keys: yaw over [0, 360) in yaw_step_deg, pitch over
+  // [-max_pitch_deg, max_pitch_deg] in pitch_step_deg, then view_refine_rounds
+  // of coordinate search with halving steps on yaw, pitch and scale.
+  double yaw_step_deg = 15, max_pitch_deg = 30, pitch_step_deg = 15;
+  int view_refine_rounds = 5;
+  // Weight search. IoU units per squared weight deviation.
+  double prior_weight = 2.0;
+  double smooth_weight = 2.0;
+  double initial_step = 0.2;  // first step along e_a - e_b
+  int step_levels = 4;        // halvings
+  int max_sweeps = 3;         // sweeps per step level without improvement ends it
+  Status Validate() const;
+};
+
+struct ViewFit {
+  OrthoView view;
+  double key_iou = 0;  // mean soft IoU of the rendered key poses at the keys
+};
+
+struct RenderCompareResult {
+  Eigen::MatrixXd weights;  // n x K; rows keep the start's sum; one-hot at the key frames
+  ViewFit view;
+  Eigen::VectorXd start_iou;    // n: soft IoU of the start's pose per frame
+  Eigen::VectorXd refined_iou;  // n: the same for the refined weights
+  long evaluations = 0;         // silhouettes rendered (for the timing)
+};
+
+// `pieces` the rig's proxies (rig/build_pieces.h; options.geometry picks
+// which are drawn, in joint rest frames), `keys` the key
+// poses (one local transform per skeleton joint each), `observed` n x (W*H)
+// crops (model/analysis_model.h SilhouetteMatrix: [0, 1], row-major), key
+// frames < n. InvalidArgument on mismatched sizes or bad options.
+Result<ViewFit> FitViewAtKeys(const Skeleton& skeleton, int pelvis, const RigPieces& pieces,
+                              const KeyPoses& keys, const Eigen::MatrixXd& observed,
+                              const RenderCompareOptions& options);
+
+// Steps 1 and 2 above; `start` n x K (K = keys.num_keys()), finite, its key
+// rows one-hot (EstimateWeights gives such). Cost: about
+// n * step_levels * max_sweeps * K (K - 1) silhouettes.
+Result<RenderCompareResult> RefineWeightsByRendering(const Skeleton& skeleton, int pelvis,
+                                                     const RigPieces& pieces, const KeyPoses& keys,
+                                                     const Eigen::MatrixXd& observed,
+                                                     const Eigen::MatrixXd& start,
+                                                     const RenderCompareOptions& options);
+
+// One silhouette: the key poses blended with `weights` (K) in options.blend,
+// posed, projected with `view`, rasterised into options.grid. For tests and
+// for confidence maps.
+Result<Eigen::VectorXf> RenderBlend(const Skeleton& skeleton, int pelvis, const RigPieces& pieces,
+                                    const KeyPoses& keys, const Eigen::VectorXd& weights,
+                                    const OrthoView& view, const RenderCompareOptions& options);
+
+}  // namespace keyanim

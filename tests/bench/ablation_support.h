@@ -1,0 +1,30 @@
+// Shared pieces of the weight ablation (weights_ablation.cc): the binary
+// matrix cache, and the render-and-compare rows (docs/weights.md).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "keyanim/anim/clip.h"
+#include "keyanim/rig/rig.h"
+#include "keyanim/weights/proxy_silhouette.h"
+
+namespace keyanim {
+
+// Raw int64 rows, int64 cols, then column-major doubles. LoadMatrix refuses
+// sizes outside 1..100000.
+bool SaveMatrix(const std::string& path, const Eigen::MatrixXd& m);
+bool LoadMatrix(const std::string& path, Eigen::MatrixXd* m);
+
+// Per key count: the phase criterion's keys (keys/phase_keys.h), the truth's
+// poses at them, the span floor, the phase estimator's error and the
+// render-and-compare refinement's (started from and pulled towards the phase
+// weights), with the per-frame soft IoU before and after and the seconds the
+// refinement took. `p` n x c PCA projections, `observed` n x (W*H) crops.
+// Prints one Markdown row per key count.
+void RenderRows(const std::string& clip, const std::string& source, const Rig& rig,
+                const Clip& truth, const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
+                const CropGrid& grid, const std::vector<int>& key_counts);
+
+}  // namespace keyanim
