@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "keyanim/anim/evaluate.h"
@@ -49,8 +50,7 @@ Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& pose
 // One row; errors become a "not measured" row.
 Status RenderRow(const std::string& clip, const std::string& source, const Rig& rig,
                  const RigPieces& pieces, const Clip& truth, const Eigen::MatrixXd& p,
-                 const Eigen::MatrixXd& observed, const CropGrid& grid, int nc,
-                 ProxyGeometry geometry) {
+                 const Eigen::MatrixXd& observed, int nc, RenderCompareOptions ro) {
   KEYANIM_ASSIGN_OR_RETURN(PhaseKeyResult keys, SelectKeysByPhase(p, nc));
   KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(truth, keys.keys, nullptr, clip));
   SpanFloorOptions fo;
@@ -61,30 +61,6 @@ Status RenderRow(const std::string& clip, const std::string& source, const Rig& 
   wo.estimator = WeightEstimator::kPhase;
   KEYANIM_ASSIGN_OR_RETURN(WeightEstimate phase, EstimateWeights(p, keys.keys, wo));
   KEYANIM_ASSIGN_OR_RETURN(double phase_error, MeanError(rig, truth, poses, phase.weights));
-  RenderCompareOptions ro;
-  ro.grid = grid;
-  ro.geometry = geometry;
-  ro.rig_size = rig.Size();
-  if (std::getenv("DUMP")) {  // DEBUG
-    for (double pitch : {0.0, 33.0}) {
-      Result<ViewFit> vf =
-          FitViewAtKeys(rig.skeleton, rig.PelvisJoint(), pieces, poses, observed, ro);
-      OrthoView v = vf->view;
-      v.pitch_deg = pitch;
-      v.yaw_deg = pitch == 0 ? 0 : v.yaw_deg;
-      for (int k = 0; k < nc; ++k) {
-        Result<Eigen::VectorXf> img = RenderBlend(rig.skeleton, rig.PelvisJoint(), pieces, poses,
-                                                  Eigen::VectorXd::Unit(nc, k), v, ro);
-        std::ofstream f("/tmp/render_dbg_" + std::to_string(int(pitch)) + "_" + std::to_string(k) +
-                        ".pgm");
-        f << "P2 " << grid.width << " " << grid.height * 2 << " 255\n";
-        for (int i = 0; i < img->size(); ++i) f << int(255 * (*img)[i]) << " ";
-        for (int i = 0; i < img->size(); ++i) f << int(255 * observed(keys.keys[k], i)) << " ";
-        std::printf("dbg pitch %g scale %g key %d iou %g\n", pitch, v.scale, k,
-                    SoftIoU(*img, observed.row(keys.keys[k]).transpose().cast<float>()));
-      }
-    }
-  }
   const auto t0 = std::chrono::steady_clock::now();
   KEYANIM_ASSIGN_OR_RETURN(RenderCompareResult r,
                            RefineWeightsByRendering(rig.skeleton, rig.PelvisJoint(), pieces, poses,
@@ -92,14 +68,21 @@ Status RenderRow(const std::string& clip, const std::string& source, const Rig& 
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   KEYANIM_ASSIGN_OR_RETURN(double render_error, MeanError(rig, truth, poses, r.weights));
+  // How well the floor's pose (the truth's best blend) agrees with the
+  // silhouettes: whether the generator could tell it from the phase's.
+  RenderCompareOptions still = ro;
+  still.step_levels = 0;
+  KEYANIM_ASSIGN_OR_RETURN(RenderCompareResult at_floor,
+                           RefineWeightsByRendering(rig.skeleton, rig.PelvisJoint(), pieces, poses,
+                                                    observed, floor.weights, still));
   std::printf(
-      "| %s | %s | %d %s | %s | %.2f | %.2f | **%.2f** | %.2f | %.3f → %.3f | %.0f° / %.0f°, %.3f "
-      "| "
-      "%.2f s (%ld) |\n",
-      clip.c_str(), source.c_str(), nc, FormatKeys(keys.keys).c_str(), ProxyGeometryName(geometry),
-      floor.floor_deg(), phase_error, render_error, render_error / floor.floor_deg(),
-      r.start_iou.mean(), r.refined_iou.mean(), r.view.view.yaw_deg, r.view.view.pitch_deg,
-      r.view.key_iou, seconds, r.evaluations);
+      "| %s | %s | %d %s | %s | %.2f | %.2f | **%.2f** | %.2f | %.3f → %.3f (floor %.3f) | "
+      "%.0f° / %.0f°, %.3f | %.2f s (%ld) |\n",
+      clip.c_str(), source.c_str(), nc, FormatKeys(keys.keys).c_str(),
+      ProxyGeometryName(ro.geometry), floor.floor_deg(), phase_error, render_error,
+      render_error / floor.floor_deg(), r.start_iou.mean(), r.refined_iou.mean(),
+      at_floor.start_iou.mean(), r.view.view.yaw_deg, r.view.view.pitch_deg, r.view.key_iou,
+      seconds, r.evaluations);
   std::fflush(stdout);
   return Status::Ok();
 }
@@ -108,17 +91,21 @@ Status RenderRow(const std::string& clip, const std::string& source, const Rig& 
 
 void RenderRows(const std::string& clip, const std::string& source, const Rig& rig,
                 const Clip& truth, const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
-                const CropGrid& grid, const std::vector<int>& key_counts) {
+                const CropGrid& grid, const std::vector<int>& key_counts,
+                const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options) {
+  options.grid = grid;
+  options.rig_size = rig.Size();
   Result<RigPieces> pieces = BuildRigPieces(rig);
-  if (pieces.ok() && std::getenv("KEYANIM_RENDER_COUNTS")) {
+  if (pieces.ok() && std::getenv("KEYANIM_RENDER_COUNTS")) {  // the proxies' sizes
     long t = 0;
     for (const JointPiece& q : pieces->pieces) t += q.triangles.rows();
     std::printf("triangles %ld ellipsoids %zu\n", t, pieces->ellipsoids.size());
   }
   for (int nc : key_counts)
-    for (ProxyGeometry g : {ProxyGeometry::kPieces, ProxyGeometry::kEllipsoids}) {
+    for (ProxyGeometry g : geometries) {
+      options.geometry = g;
       const Status s = pieces.ok()
-                           ? RenderRow(clip, source, rig, *pieces, truth, p, observed, grid, nc, g)
+                           ? RenderRow(clip, source, rig, *pieces, truth, p, observed, nc, options)
                            : pieces.status();
       if (!s.ok())
         std::printf("| %s | %s | %d | %s | not measured (%s) | | | | | | | |\n", clip.c_str(),

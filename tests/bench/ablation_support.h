@@ -8,7 +8,7 @@
 
 #include "keyanim/anim/clip.h"
 #include "keyanim/rig/rig.h"
-#include "keyanim/weights/proxy_silhouette.h"
+#include "keyanim/weights/render_compare.h"
 
 namespace keyanim {
 
@@ -22,9 +22,11 @@ bool LoadMatrix(const std::string& path, Eigen::MatrixXd* m);
 // render-and-compare refinement's (started from and pulled towards the phase
 // weights), with the per-frame soft IoU before and after and the seconds the
 // refinement took. `p` n x c PCA projections, `observed` n x (W*H) crops.
-// Prints one Markdown row per key count.
+// `options` gives the weight search's settings (grid and rig size are set
+// here). Prints one Markdown row per key count and proxy geometry.
 void RenderRows(const std::string& clip, const std::string& source, const Rig& rig,
                 const Clip& truth, const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
-                const CropGrid& grid, const std::vector<int>& key_counts);
+                const CropGrid& grid, const std::vector<int>& key_counts,
+                const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options);
 
 }  // namespace keyanim

@@ -9,9 +9,9 @@
 #include <filesystem>
 
 #include "keyanim/exporter/rig_import.h"
+#include "keyanim/gl/gl_silhouette_renderer.h"
 #include "keyanim/render/silhouette_renderer.h"
 #include "keyanim/rig/build_pieces.h"
-#include "keyanim/gl/gl_silhouette_renderer.h"
 #include "test_data.h"
 
 namespace keyanim {

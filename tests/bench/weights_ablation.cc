@@ -23,7 +23,8 @@
 // Usage: weights_ablation [--clips a,b] [--sources exact,own] [--keys 4,8]
 //                         [--cache DIR]   (projections and keys are cached there)
 //                         [--suggest 1]
-//                         [--render 1]   (render and compare against phase, phase keys)
+//                         [--render 1 [--render-prior W] [--render-smooth W]
+//                          [--proxies pieces,ellipsoids]]
 //                         [--criteria a,b] [--max-combinations N]
 #include <fmt/format.h>
 
@@ -487,8 +488,16 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (args.count("--render")) {
+    RenderCompareOptions ro;
+    if (args.count("--render-prior")) ro.prior_weight = std::stod(args["--render-prior"]);
+    if (args.count("--render-residuals")) ro.key_residuals = args["--render-residuals"] == "1";
+    if (args.count("--render-smooth")) ro.smooth_weight = std::stod(args["--render-smooth"]);
+    std::vector<ProxyGeometry> geometries;
+    for (const std::string& g : Split(args.count("--proxies") ? args["--proxies"] : "pieces"))
+      geometries.push_back(g == "ellipsoids" ? ProxyGeometry::kEllipsoids : ProxyGeometry::kPieces);
     std::printf(
-        "| clip | source | keys (phase criterion) | proxy | floor | phase | **render** | render / floor | "
+        "| clip | source | keys (phase criterion) | proxy | floor | phase | **render** | render / "
+        "floor | "
         "IoU phase → render | view yaw / pitch, key IoU | time (silhouettes) |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n");
     ForEachClipSource(clips, sources, data, cache, /*report=*/true,
@@ -496,7 +505,8 @@ int main(int argc, char** argv) {
                           const Eigen::MatrixXd& p) {
                         Result<Eigen::MatrixXd> x = Crops(data / "clips" / clip, source, cache);
                         if (x.ok())
-                          RenderRows(clip, source, d.rig, d.truth, p, *x, CropGrid{}, key_counts);
+                          RenderRows(clip, source, d.rig, d.truth, p, *x, CropGrid{}, key_counts,
+                                     geometries, ro);
                       });
     return 0;
   }

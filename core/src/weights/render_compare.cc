@@ -159,12 +159,15 @@ ViewFit FitView(const BlendRenderer& r, const KeyPoses& keys, const Eigen::Matri
 // Pattern search of one frame's weights (header, step 2).
 Eigen::VectorXd RefineFrame(const BlendRenderer& r, const OrthoView& view,
                             const Eigen::VectorXf& obs, const Eigen::VectorXd& start,
-                            const Eigen::VectorXd& prev_dev, const RenderCompareOptions& o,
-                            long* evaluations) {
+                            const Eigen::VectorXd& prev_dev, const Eigen::MatrixXf& residuals,
+                            const RenderCompareOptions& o, long* evaluations) {
   auto score = [&](const Eigen::VectorXd& w) {
     ++*evaluations;
     const Eigen::VectorXd dev = w - start;
-    return SoftIoU(r.Render(w, view), obs) - o.prior_weight * dev.squaredNorm() -
+    Eigen::VectorXf img = r.Render(w, view);
+    if (residuals.size() > 0)
+      img = (img + residuals * w.cast<float>()).cwiseMax(0.0f).cwiseMin(1.0f);
+    return SoftIoU(img, obs) - o.prior_weight * dev.squaredNorm() -
            o.smooth_weight * (dev - prev_dev).squaredNorm();
   };
   Eigen::VectorXd w = start;
@@ -234,6 +237,15 @@ Result<RenderCompareResult> RefineWeightsByRendering(const Skeleton& skeleton, i
     is_key[keys.key_frames[kk]] = true;
     out.weights.row(keys.key_frames[kk]) = Eigen::RowVectorXd::Unit(k, kk);
   }
+  // Residual transfer: the key frames' residuals (observed - rendered; the
+  // proxies' and the camera's systematic error there) added with the weights.
+  Eigen::MatrixXf residuals;
+  if (options.key_residuals) {
+    residuals.resize(observed.cols(), k);
+    for (int kk = 0; kk < k; ++kk)
+      residuals.col(kk) = observed.row(keys.key_frames[kk]).transpose().cast<float>() -
+                          r.Render(Eigen::VectorXd::Unit(k, kk), out.view.view);
+  }
   Eigen::VectorXd prev_dev = Eigen::VectorXd::Zero(k);
   for (int f = 0; f < n; ++f) {
     const Eigen::VectorXf obs = observed.row(f).transpose().cast<float>();
@@ -245,7 +257,7 @@ Result<RenderCompareResult> RefineWeightsByRendering(const Skeleton& skeleton, i
       continue;
     }
     const Eigen::VectorXd w =
-        RefineFrame(r, out.view.view, obs, s, prev_dev, options, &out.evaluations);
+        RefineFrame(r, out.view.view, obs, s, prev_dev, residuals, options, &out.evaluations);
     out.refined_iou[f] = SoftIoU(r.Render(w, out.view.view), obs);
     out.weights.row(f) = w.transpose();
     prev_dev = w - s;

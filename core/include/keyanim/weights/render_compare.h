@@ -49,6 +49,10 @@ struct RenderCompareOptions {
   double initial_step = 0.2;  // first step along e_a - e_b
   int step_levels = 4;        // halvings
   int max_sweeps = 3;         // sweeps per step level without improvement ends it
+  // Compare render(w) + R w (clamped to [0, 1]) instead of render(w), R the
+  // key frames' residuals (observed - rendered key pose, one column per key):
+  // the proxies' and the camera's systematic error, exact at the keys.
+  bool key_residuals = true;
   Status Validate() const;
 };
 
