@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,16 @@ namespace keyanim {
 // sizes outside 1..100000.
 bool SaveMatrix(const std::string& path, const Eigen::MatrixXd& m);
 bool LoadMatrix(const std::string& path, Eigen::MatrixXd* m);
+
+// The ablation's data of one clip folder and source ("exact": the masks
+// through background subtraction against black; "own": keyanim's own
+// segmentation of clip.mp4, as keyanim study), cached in `cache`: every
+// non-degenerate component's projections (n x c), and the observed crops
+// (n x W*H, SilhouetteOptions' default 96 x 48, blur 1.5).
+Result<Eigen::MatrixXd> Projections(const std::filesystem::path& clip_dir,
+                                    const std::string& source, const std::filesystem::path& cache);
+Result<Eigen::MatrixXd> Crops(const std::filesystem::path& clip_dir, const std::string& source,
+                              const std::filesystem::path& cache);
 
 // Per key count: the phase criterion's keys (keys/phase_keys.h), the truth's
 // poses at them, the span floor, the phase estimator's error and the

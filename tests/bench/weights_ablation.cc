@@ -84,54 +84,6 @@ Result<ClipTruth> LoadTruth(const fs::path& clip_dir, int* n) {
   return d;
 }
 
-// As keyanim study: exact masks through background subtraction against black,
-// or keyanim's own segmentation of clip.mp4. Caches the crops (n x W*H).
-Result<Silhouettes> Extract(const fs::path& clip_dir, const std::string& source,
-                            const fs::path& cache) {
-  SilhouetteOptions so;
-  std::string input = (clip_dir / "clip.mp4").string();
-  if (source == "exact") {
-    input = (clip_dir / "masks").string();
-    KEYANIM_ASSIGN_OR_RETURN(Image first, ReadImage((clip_dir / "masks" / "0000.png").string(), 3));
-    const std::string black = (cache / "black.png").string();
-    KEYANIM_RETURN_IF_ERROR(WriteImage(black, Image::Zeros(first.width, first.height, 3)));
-    so.method = SilhouetteMethod::kBackground;
-    so.background_path = black;
-    so.suppress_shadows = false;
-  }
-  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, ExtractSilhouettes(input, so));
-  SaveMatrix((cache / (clip_dir.filename().string() + "." + source + ".crops.bin")).string(),
-             SilhouetteMatrix(s));
-  return s;
-}
-
-// Every non-degenerate component's projections.
-Result<Eigen::MatrixXd> Projections(const fs::path& clip_dir, const std::string& source,
-                                    const fs::path& cache) {
-  const std::string cached =
-      (cache / (clip_dir.filename().string() + "." + source + ".bin")).string();
-  Eigen::MatrixXd p;
-  if (LoadMatrix(cached, &p)) return p;
-  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, Extract(clip_dir, source, cache));
-  const Eigen::MatrixXd x = SilhouetteMatrix(s);
-  AnalysisOptions ao;
-  ao.pca.energy_fraction = 1.0;
-  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, AnalyzeFrames(x, s.width, s.height, ao));
-  SaveMatrix(cached, model.trajectories);
-  return model.trajectories;
-}
-
-// The observed crops (SilhouetteOptions' default 96 x 48, sigma 1.5).
-Result<Eigen::MatrixXd> Crops(const fs::path& clip_dir, const std::string& source,
-                              const fs::path& cache) {
-  Eigen::MatrixXd x;
-  if (LoadMatrix((cache / (clip_dir.filename().string() + "." + source + ".crops.bin")).string(),
-                 &x))
-    return x;
-  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, Extract(clip_dir, source, cache));
-  return SilhouetteMatrix(s);
-}
-
 Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
                                        const fs::path& cache) {
   const std::string cached = (cache / fmt::format("{}.keys{}.bin", tag, nc)).string();

@@ -7,12 +7,15 @@
 // scale for the clip, Gaussian-blurred), so the comparison needs no
 // translation.
 //
-// Why hand-written: the crop is 96 x 48 pixels; an ellipsoid's image is an
-// ellipse in closed form, so an ellipsoid silhouette is ~40 analytic fills,
-// and the pieces are a few thousand triangles of a pixel or two. The GL
-// renderer (render/silhouette_renderer.h) on this machine's llvmpipe renders
-// full frames (then still to be cropped), is not thread-safe, and costs more
-// per image (docs/weights.md gives both timings).
+// Why hand-written, measured (tests/bench/render_compare_bench.cc against
+// render_bench.cc, horse rig, 96 x 48, shared machine): the GL renderer
+// (render/silhouette_renderer.h, llvmpipe here) is not slower -- 2.2k pieces
+// silhouettes/s against 0.93k/s for this generator's pieces and 3.0k/s for its
+// ellipsoids (real time) -- but it draws a camera frame, not the crop
+// normalised on the silhouette's own centroid that the comparison needs
+// (that would be a larger render, a read-back and a crop per evaluation), one
+// instance per thread, and it lives outside core. An ellipsoid's image is an
+// ellipse in closed form, so the ellipsoids need no triangles at all.
 //
 // Coordinate spaces: ellipsoids in their joint's local rest frame; posed
 // ellipsoids in keyanim model space (rig/skeleton.h: +Y up, the animal faces
