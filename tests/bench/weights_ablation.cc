@@ -24,7 +24,7 @@
 //                         [--cache DIR]   (projections and keys are cached there)
 //                         [--suggest 1]
 //                         [--render 1 [--render-prior W] [--render-smooth W]
-//                          [--proxies pieces,ellipsoids]]
+//                          [--proxies pieces,ellipsoids] [--render-pairs all|active]]
 //                         [--criteria a,b] [--max-combinations N]
 #include <fmt/format.h>
 
@@ -442,6 +442,7 @@ int main(int argc, char** argv) {
   if (args.count("--render")) {
     RenderCompareOptions ro;
     if (args.count("--render-prior")) ro.prior_weight = std::stod(args["--render-prior"]);
+    if (args.count("--render-pairs")) ro.all_key_pairs = args["--render-pairs"] == "all";
     if (args.count("--render-residuals")) ro.key_residuals = args["--render-residuals"] == "1";
     if (args.count("--render-smooth")) ro.smooth_weight = std::stod(args["--render-smooth"]);
     std::vector<ProxyGeometry> geometries;

@@ -172,7 +172,16 @@ Eigen::VectorXd RefineFrame(const BlendRenderer& r, const OrthoView& view,
   };
   Eigen::VectorXd w = start;
   double best = score(w);
-  const int k = static_cast<int>(start.size());
+  // Directions between the keys the start already blends (the phase
+  // spline's neighbourhood), unless max_active_keys allows all.
+  std::vector<int> active;
+  for (int i = 0; i < static_cast<int>(start.size()); ++i)
+    if (std::abs(start[i]) > 1e-9) active.push_back(i);
+  if (static_cast<int>(active.size()) < 2 || o.all_key_pairs) {
+    active.clear();
+    for (int i = 0; i < static_cast<int>(start.size()); ++i) active.push_back(i);
+  }
+  const int k = static_cast<int>(active.size());
   double step = o.initial_step;
   for (int level = 0; level < o.step_levels; ++level, step /= 2) {
     for (int sweep = 0; sweep < o.max_sweeps; ++sweep) {
@@ -181,7 +190,7 @@ Eigen::VectorXd RefineFrame(const BlendRenderer& r, const OrthoView& view,
         for (int b = a + 1; b < k; ++b)
           for (int sign : {1, -1}) {
             Eigen::VectorXd c = w;
-            c[a] += sign * step, c[b] -= sign * step;
+            c[active[a]] += sign * step, c[active[b]] -= sign * step;
             const double s = score(c);
             if (s > best) best = s, w = c, improved = true;
           }

@@ -41,12 +41,14 @@ Case MakeCase() {
   return c;
 }
 
-// Observed crops: frame f rendered from blend (1 - t_f, t_f).
+// Observed crops: frame f rendered from blend (1 - t_f, t_f, 0, ...).
 Eigen::MatrixXd Observe(const Case& c, const std::vector<double>& t) {
   Eigen::MatrixXd obs(t.size(), c.options.grid.width * c.options.grid.height);
   for (size_t f = 0; f < t.size(); ++f) {
-    Result<Eigen::VectorXf> img = RenderBlend(c.rig.skeleton, c.rig.PelvisJoint(), c.pieces, c.keys,
-                                              Eigen::Vector2d(1 - t[f], t[f]), c.view, c.options);
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(c.keys.num_keys());
+    w[0] = 1 - t[f], w[1] = t[f];
+    Result<Eigen::VectorXf> img =
+        RenderBlend(c.rig.skeleton, c.rig.PelvisJoint(), c.pieces, c.keys, w, c.view, c.options);
     EXPECT_TRUE(img.ok()) << img.status().message();
     obs.row(f) = img->cast<double>().transpose();
   }
@@ -91,6 +93,25 @@ TEST(RenderCompare, RefinementRecoversKnownBlendsAndKeepsKeysExact) {
                                c.options);
   ASSERT_TRUE(r.ok());
   for (int f = 2; f < 5; ++f) EXPECT_NEAR(r->weights(f, 1), start(f, 1), 0.03);
+}
+
+TEST(RenderCompare, SearchMovesOnlyTheKeysTheStartBlends) {
+  Case c = MakeCase();
+  c.keys.key_frames.push_back(2);
+  c.keys.poses.push_back(c.rig.skeleton.rest_local);  // a third key: the rest pose
+  Eigen::MatrixXd obs = Observe(c, {0.0, 1.0, 0.0, 0.3});
+  Result<Eigen::VectorXf> rest = RenderBlend(c.rig.skeleton, c.rig.PelvisJoint(), c.pieces, c.keys,
+                                             Eigen::Vector3d(0, 0, 1), c.view, c.options);
+  ASSERT_TRUE(rest.ok());
+  obs.row(2) = rest->cast<double>().transpose();  // key 2's own silhouette
+  Eigen::MatrixXd start(4, 3);
+  start << 1, 0, 0, 0, 1, 0, 0, 0, 1, 0.6, 0.4, 0;
+  c.options.prior_weight = 0, c.options.smooth_weight = 0;
+  Result<RenderCompareResult> r = RefineWeightsByRendering(c.rig.skeleton, c.rig.PelvisJoint(),
+                                                           c.pieces, c.keys, obs, start, c.options);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->weights(3, 2), 0.0);  // the rest key had no weight in the start
+  EXPECT_NEAR(r->weights(3, 1), 0.3, 0.05);
 }
 
 TEST(RenderCompare, EllipsoidsRenderTheirOwnBlendAtIouOne) {

@@ -1,7 +1,7 @@
 // Render-and-compare key weights (docs/weights.md, issue 12 item 2): the
 // study's own perspective, an image generator in the loop. The blended pose
-// of each frame is rendered with the rig's ellipsoid proxies
-// (proxy_silhouette.h) and compared with the observed silhouette.
+// of each frame is rendered with the rig's proxies (proxy_silhouette.h: the
+// rigid skin pieces or the ellipsoids) and compared with the observed crop.
 //
 //  1. The view (orthographic: yaw, pitch, scale) is fitted once per clip at
 //     the key frames, where the animator's poses are exact: the mean soft IoU
@@ -10,7 +10,7 @@
 //     coordinate search.
 //  2. Each non-key frame's weights start from `start` (the phase estimator's,
 //     typically) and are moved, along e_a - e_b (so the row sum is kept), to
-//     maximise   IoU(render(w), observed)
+//     maximise   IoU(render(w) [+ R w, key_residuals], observed)
 //              - prior_weight  * |w - start_f|^2
 //              - smooth_weight * |(w - start_f) - (w_{f-1} - start_{f-1})|^2
 //     by pattern search with halving steps, frames in increasing order (the
@@ -18,7 +18,10 @@
 //     their one-hot rows exactly. Deterministic: no randomness, fixed order.
 //
 // Silhouettes alone leave weights ambiguous (legs swap, many blends cast the
-// same shadow), hence the prior towards the start.
+// same shadow), hence the prior towards the start. Measured on the shared
+// clips (docs/weights.md) this does not beat the phase weights it starts
+// from by more than a few tenths of a degree: the proxies match the observed
+// silhouettes only to a soft IoU of 0.84-0.93 at the keys.
 #pragma once
 
 #include <Eigen/Core>
@@ -53,6 +56,10 @@ struct RenderCompareOptions {
   // key frames' residuals (observed - rendered key pose, one column per key):
   // the proxies' and the camera's systematic error, exact at the keys.
   bool key_residuals = true;
+  // Search along e_a - e_b for every pair of keys, or (false) only for the
+  // keys with a non-zero start weight in that frame (the phase spline's
+  // neighbourhood: 4 keys, 6 pairs, whatever K).
+  bool all_key_pairs = false;
   Status Validate() const;
 };
 
@@ -80,7 +87,7 @@ Result<ViewFit> FitViewAtKeys(const Skeleton& skeleton, int pelvis, const RigPie
 
 // Steps 1 and 2 above; `start` n x K (K = keys.num_keys()), finite, its key
 // rows one-hot (EstimateWeights gives such). Cost: about
-// n * step_levels * max_sweeps * K (K - 1) silhouettes.
+// n * step_levels * max_sweeps * K (K - 1) silhouettes (K: the keys searched).
 Result<RenderCompareResult> RefineWeightsByRendering(const Skeleton& skeleton, int pelvis,
                                                      const RigPieces& pieces, const KeyPoses& keys,
                                                      const Eigen::MatrixXd& observed,
