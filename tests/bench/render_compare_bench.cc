@@ -66,6 +66,8 @@ Fixture& Get() {
     f.keys.key_frames = {0, 30, 60, 90};
     for (int k : f.keys.key_frames) f.keys.poses.push_back(f.poses[k]);
     f.options.rig_size = f.rig.Size();
+    // The linear start blends 2 keys a frame, phase starts all 4: search all pairs.
+    f.options.all_key_pairs = true;
     f.view = OrthoView{0, 5, 60.0 / f.rig.Size()};
     const Skeleton& s = f.rig.skeleton;
     f.observed.resize(kFrames, f.options.grid.width * f.options.grid.height);
