@@ -104,12 +104,32 @@ Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& pose
   return r.mean_joint_error_deg;
 }
 
+// The truth's own frames drawn by the generator with the view fitted on the
+// real crops at the keys: observations the generator explains exactly.
+Result<Eigen::MatrixXd> SelfRendered(const Rig& rig, const RigPieces& pieces, const Clip& truth,
+                                     const KeyPoses& poses, const Eigen::MatrixXd& observed,
+                                     const RenderCompareOptions& ro) {
+  KEYANIM_ASSIGN_OR_RETURN(
+      ViewFit fit, FitViewAtKeys(rig.skeleton, rig.PelvisJoint(), pieces, poses, observed, ro));
+  Eigen::MatrixXd out(observed.rows(), observed.cols());
+  for (int f = 0; f < out.rows() && f < truth.num_frames(); ++f) {
+    KEYANIM_ASSIGN_OR_RETURN(
+        ProjectedProxies pp,
+        ProjectProxies(pieces, ro.geometry, rig.skeleton.ModelMatrices(truth.frames[f]), fit.view));
+    out.row(f) = RasterizeCrop(pp, ro.grid).cast<double>().transpose();
+  }
+  return out;
+}
+
 // One row; errors become a "not measured" row.
 Status RenderRow(const std::string& clip, const std::string& source, const Rig& rig,
                  const RigPieces& pieces, const Clip& truth, const Eigen::MatrixXd& p,
-                 const Eigen::MatrixXd& observed, int nc, RenderCompareOptions ro) {
+                 Eigen::MatrixXd observed, int nc, RenderCompareOptions ro, bool self_rendered) {
   KEYANIM_ASSIGN_OR_RETURN(PhaseKeyResult keys, SelectKeysByPhase(p, nc));
   KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(truth, keys.keys, nullptr, clip));
+  if (self_rendered) {
+    KEYANIM_ASSIGN_OR_RETURN(observed, SelfRendered(rig, pieces, truth, poses, observed, ro));
+  }
   SpanFloorOptions fo;
   fo.rig_size = rig.Size();
   KEYANIM_ASSIGN_OR_RETURN(SpanFloor floor,
@@ -149,7 +169,8 @@ Status RenderRow(const std::string& clip, const std::string& source, const Rig& 
 void RenderRows(const std::string& clip, const std::string& source, const Rig& rig,
                 const Clip& truth, const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
                 const CropGrid& grid, const std::vector<int>& key_counts,
-                const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options) {
+                const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options,
+                bool self_rendered) {
   options.grid = grid;
   options.rig_size = rig.Size();
   Result<RigPieces> pieces = BuildRigPieces(rig);
@@ -161,9 +182,9 @@ void RenderRows(const std::string& clip, const std::string& source, const Rig& r
   for (int nc : key_counts)
     for (ProxyGeometry g : geometries) {
       options.geometry = g;
-      const Status s = pieces.ok()
-                           ? RenderRow(clip, source, rig, *pieces, truth, p, observed, nc, options)
-                           : pieces.status();
+      const Status s = pieces.ok() ? RenderRow(clip, source, rig, *pieces, truth, p, observed, nc,
+                                               options, self_rendered)
+                                   : pieces.status();
       if (!s.ok())
         std::printf("| %s | %s | %d | %s | not measured (%s) | | | | | | | |\n", clip.c_str(),
                     source.c_str(), nc, ProxyGeometryName(g), s.message().c_str());

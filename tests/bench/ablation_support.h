@@ -34,10 +34,14 @@ Result<Eigen::MatrixXd> Crops(const std::filesystem::path& clip_dir, const std::
 // weights), with the per-frame soft IoU before and after and the seconds the
 // refinement took. `p` n x c PCA projections, `observed` n x (W*H) crops.
 // `options` gives the weight search's settings (grid and rig size are set
-// here). Prints one Markdown row per key count and proxy geometry.
+// here). self_rendered: the observations are replaced by the truth's frames
+// drawn by the generator itself (view fitted on the real crops), to separate
+// the method from the generator's mismatch. Prints one Markdown row per key
+// count and proxy geometry.
 void RenderRows(const std::string& clip, const std::string& source, const Rig& rig,
                 const Clip& truth, const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
                 const CropGrid& grid, const std::vector<int>& key_counts,
-                const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options);
+                const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options,
+                bool self_rendered = false);
 
 }  // namespace keyanim

@@ -24,7 +24,8 @@
 //                         [--cache DIR]   (projections and keys are cached there)
 //                         [--suggest 1]
 //                         [--render 1 [--render-prior W] [--render-smooth W]
-//                          [--proxies pieces,ellipsoids] [--render-pairs all|active]]
+//                          [--proxies pieces,ellipsoids] [--render-pairs all|active]
+//                          [--render-self 1]]  (observations drawn by the generator)
 //                         [--criteria a,b] [--max-combinations N]
 #include <fmt/format.h>
 
@@ -459,7 +460,7 @@ int main(int argc, char** argv) {
                         Result<Eigen::MatrixXd> x = Crops(data / "clips" / clip, source, cache);
                         if (x.ok())
                           RenderRows(clip, source, d.rig, d.truth, p, *x, CropGrid{}, key_counts,
-                                     geometries, ro);
+                                     geometries, ro, args.count("--render-self") > 0);
                       });
     return 0;
   }
