@@ -403,6 +403,33 @@ void ForEachClipSource(const std::vector<std::string>& clips,
   }
 }
 
+// --render: render and compare against phase and the floor (ablation_support.h).
+int RenderTable(std::map<std::string, std::string>& args, const std::vector<std::string>& clips,
+                const std::vector<std::string>& sources, const fs::path& data,
+                const fs::path& cache, const std::vector<int>& key_counts) {
+  RenderCompareOptions ro;
+  if (args.count("--render-prior")) ro.prior_weight = std::stod(args["--render-prior"]);
+  if (args.count("--render-pairs")) ro.all_key_pairs = args["--render-pairs"] == "all";
+  if (args.count("--render-residuals")) ro.key_residuals = args["--render-residuals"] == "1";
+  if (args.count("--render-smooth")) ro.smooth_weight = std::stod(args["--render-smooth"]);
+  std::vector<ProxyGeometry> geometries;
+  for (const std::string& g : Split(args.count("--proxies") ? args["--proxies"] : "pieces"))
+    geometries.push_back(g == "ellipsoids" ? ProxyGeometry::kEllipsoids : ProxyGeometry::kPieces);
+  std::printf(
+      "| clip | source | keys (phase criterion) | proxy | floor | phase | **render** | "
+      "render / floor | IoU phase → render | view yaw / pitch, key IoU | time (silhouettes) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  ForEachClipSource(clips, sources, data, cache, /*report=*/true,
+                    [&](const std::string& clip, const std::string& source, const ClipTruth& d,
+                        const Eigen::MatrixXd& p) {
+                      Result<Eigen::MatrixXd> x = Crops(data / "clips" / clip, source, cache);
+                      if (x.ok())
+                        RenderRows(clip, source, d.rig, d.truth, p, *x, CropGrid{}, key_counts,
+                                   geometries, ro, args.count("--render-self") > 0);
+                    });
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -440,30 +467,7 @@ int main(int argc, char** argv) {
                       });
     return 0;
   }
-  if (args.count("--render")) {
-    RenderCompareOptions ro;
-    if (args.count("--render-prior")) ro.prior_weight = std::stod(args["--render-prior"]);
-    if (args.count("--render-pairs")) ro.all_key_pairs = args["--render-pairs"] == "all";
-    if (args.count("--render-residuals")) ro.key_residuals = args["--render-residuals"] == "1";
-    if (args.count("--render-smooth")) ro.smooth_weight = std::stod(args["--render-smooth"]);
-    std::vector<ProxyGeometry> geometries;
-    for (const std::string& g : Split(args.count("--proxies") ? args["--proxies"] : "pieces"))
-      geometries.push_back(g == "ellipsoids" ? ProxyGeometry::kEllipsoids : ProxyGeometry::kPieces);
-    std::printf(
-        "| clip | source | keys (phase criterion) | proxy | floor | phase | **render** | render / "
-        "floor | "
-        "IoU phase → render | view yaw / pitch, key IoU | time (silhouettes) |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n");
-    ForEachClipSource(clips, sources, data, cache, /*report=*/true,
-                      [&](const std::string& clip, const std::string& source, const ClipTruth& d,
-                          const Eigen::MatrixXd& p) {
-                        Result<Eigen::MatrixXd> x = Crops(data / "clips" / clip, source, cache);
-                        if (x.ok())
-                          RenderRows(clip, source, d.rig, d.truth, p, *x, CropGrid{}, key_counts,
-                                     geometries, ro, args.count("--render-self") > 0);
-                      });
-    return 0;
-  }
+  if (args.count("--render")) return RenderTable(args, clips, sources, data, cache, key_counts);
   if (args.count("--suggest")) {
     std::printf(
         "| clip | source | estimator | 4 condition keys | error | suggested 5th | error | "
