@@ -23,6 +23,9 @@
 // Usage: weights_ablation [--clips a,b] [--sources exact,own] [--keys 4,8]
 //                         [--cache DIR]   (projections and keys are cached there)
 //                         [--suggest 1]
+//                         [--render 1 [--render-prior W] [--render-smooth W]
+//                          [--proxies pieces,ellipsoids] [--render-pairs all|active]
+//                          [--render-self 1]]  (observations drawn by the generator)
 //                         [--criteria a,b] [--max-combinations N]
 #include <fmt/format.h>
 
@@ -33,6 +36,7 @@
 #include <map>
 #include <sstream>
 
+#include "ablation_support.h"
 #include "keyanim/anim/evaluate.h"
 #include "keyanim/anim/ground_truth.h"
 #include "keyanim/anim/key_poses.h"
@@ -62,24 +66,6 @@ std::vector<std::string> Split(const std::string& s) {
   return out;
 }
 
-bool SaveMatrix(const std::string& path, const Eigen::MatrixXd& m) {
-  std::ofstream f(path, std::ios::binary);
-  const int64_t r = m.rows(), c = m.cols();
-  f.write(reinterpret_cast<const char*>(&r), 8).write(reinterpret_cast<const char*>(&c), 8);
-  f.write(reinterpret_cast<const char*>(m.data()), sizeof(double) * r * c);
-  return static_cast<bool>(f);
-}
-
-bool LoadMatrix(const std::string& path, Eigen::MatrixXd* m) {
-  std::ifstream f(path, std::ios::binary);
-  int64_t r = 0, c = 0;
-  if (!f.read(reinterpret_cast<char*>(&r), 8) || !f.read(reinterpret_cast<char*>(&c), 8))
-    return false;
-  if (r <= 0 || c <= 0 || r > 100000 || c > 100000) return false;
-  m->resize(r, c);
-  return static_cast<bool>(f.read(reinterpret_cast<char*>(m->data()), sizeof(double) * r * c));
-}
-
 struct ClipTruth {
   Rig rig;
   Clip truth;
@@ -97,34 +83,6 @@ Result<ClipTruth> LoadTruth(const fs::path& clip_dir, int* n) {
   *n = map.num_frames();
   KEYANIM_ASSIGN_OR_RETURN(d.truth, ResampleByFrameMap(all, &map, *n, gt));
   return d;
-}
-
-// As keyanim study: exact masks through background subtraction against black,
-// or keyanim's own segmentation of clip.mp4; every non-degenerate component.
-Result<Eigen::MatrixXd> Projections(const fs::path& clip_dir, const std::string& source,
-                                    const fs::path& cache) {
-  const std::string cached =
-      (cache / (clip_dir.filename().string() + "." + source + ".bin")).string();
-  Eigen::MatrixXd p;
-  if (LoadMatrix(cached, &p)) return p;
-  SilhouetteOptions so;
-  std::string input = (clip_dir / "clip.mp4").string();
-  if (source == "exact") {
-    input = (clip_dir / "masks").string();
-    KEYANIM_ASSIGN_OR_RETURN(Image first, ReadImage((clip_dir / "masks" / "0000.png").string(), 3));
-    const std::string black = (cache / "black.png").string();
-    KEYANIM_RETURN_IF_ERROR(WriteImage(black, Image::Zeros(first.width, first.height, 3)));
-    so.method = SilhouetteMethod::kBackground;
-    so.background_path = black;
-    so.suppress_shadows = false;
-  }
-  KEYANIM_ASSIGN_OR_RETURN(Silhouettes s, ExtractSilhouettes(input, so));
-  const Eigen::MatrixXd x = SilhouetteMatrix(s);
-  AnalysisOptions ao;
-  ao.pca.energy_fraction = 1.0;
-  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, AnalyzeFrames(x, s.width, s.height, ao));
-  SaveMatrix(cached, model.trajectories);
-  return model.trajectories;
 }
 
 Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
@@ -445,6 +403,33 @@ void ForEachClipSource(const std::vector<std::string>& clips,
   }
 }
 
+// --render: render and compare against phase and the floor (ablation_support.h).
+int RenderTable(std::map<std::string, std::string>& args, const std::vector<std::string>& clips,
+                const std::vector<std::string>& sources, const fs::path& data,
+                const fs::path& cache, const std::vector<int>& key_counts) {
+  RenderCompareOptions ro;
+  if (args.count("--render-prior")) ro.prior_weight = std::stod(args["--render-prior"]);
+  if (args.count("--render-pairs")) ro.all_key_pairs = args["--render-pairs"] == "all";
+  if (args.count("--render-residuals")) ro.key_residuals = args["--render-residuals"] == "1";
+  if (args.count("--render-smooth")) ro.smooth_weight = std::stod(args["--render-smooth"]);
+  std::vector<ProxyGeometry> geometries;
+  for (const std::string& g : Split(args.count("--proxies") ? args["--proxies"] : "pieces"))
+    geometries.push_back(g == "ellipsoids" ? ProxyGeometry::kEllipsoids : ProxyGeometry::kPieces);
+  std::printf(
+      "| clip | source | keys (phase criterion) | proxy | floor | phase | **render** | "
+      "render / floor | IoU phase → render | view yaw / pitch, key IoU | time (silhouettes) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  ForEachClipSource(clips, sources, data, cache, /*report=*/true,
+                    [&](const std::string& clip, const std::string& source, const ClipTruth& d,
+                        const Eigen::MatrixXd& p) {
+                      Result<Eigen::MatrixXd> x = Crops(data / "clips" / clip, source, cache);
+                      if (x.ok())
+                        RenderRows(clip, source, d.rig, d.truth, p, *x, CropGrid{}, key_counts,
+                                   geometries, ro, args.count("--render-self") > 0);
+                    });
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -482,6 +467,7 @@ int main(int argc, char** argv) {
                       });
     return 0;
   }
+  if (args.count("--render")) return RenderTable(args, clips, sources, data, cache, key_counts);
   if (args.count("--suggest")) {
     std::printf(
         "| clip | source | estimator | 4 condition keys | error | suggested 5th | error | "
