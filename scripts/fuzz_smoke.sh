@@ -13,12 +13,15 @@ cd "$(dirname "$0")/.."
 BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
 SECS=${FUZZ_SMOKE_SECONDS:-60}
 SCALE=${FUZZ_SMOKE_SCALE:-1}
-TARGETS=(rig_glb rig_fbx rig_dae model keyposes_csv keyposes_json params keys cycles clip script
-         cli)
-# Inputs per target, measured as about 30 s each on the reference machine.
-declare -A RUNS=([rig_glb]=1500 [rig_fbx]=300 [rig_dae]=400 [model]=60000 [keyposes_csv]=60000
+ALL_TARGETS="rig_glb rig_fbx rig_dae model keyposes_csv keyposes_json params keys cycles clip script
+             cli"
+# FUZZ_SMOKE_TARGETS="model clip" runs only those.
+read -r -a TARGETS <<<"${FUZZ_SMOKE_TARGETS:-$(echo $ALL_TARGETS)}"
+# Inputs per target, about 30 s each on CI's machine (a DAE input is parsed
+# twice under ASan: ~0.8 s there, more here).
+declare -A RUNS=([rig_glb]=1500 [rig_fbx]=300 [rig_dae]=40 [model]=60000 [keyposes_csv]=60000
                  [keyposes_json]=80000 [params]=70000 [keys]=100000 [cycles]=60000
-                 [clip]=60000 [script]=60000 [cli]=60000)
+                 [clip]=60000 [script]=15000 [cli]=60000)
 start=$(date +%s)
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DKEYANIM_BUILD_FUZZERS=ON \
@@ -41,6 +44,7 @@ for t in "${TARGETS[@]}"; do
     tail -n 30 "$log" >&2
     exit 1
   fi
-  echo "fuzz_smoke: $t ok: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}') runs in $(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | awk '{print $5}') s"
+  # The last count is the fuzzer's own (the rig import's probe children print theirs too).
+  echo "fuzz_smoke: $t ok: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -n 1 | awk '{print $2}') runs in $(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | tail -n 1 | awk '{print $5}') s"
 done
 echo "fuzz_smoke: all ${#TARGETS[@]} targets clean in $(($(date +%s) - start)) s"

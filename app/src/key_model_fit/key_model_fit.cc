@@ -9,9 +9,14 @@ namespace keyanim::app {
 
 const char* WeightSourceName(WeightSource source) {
   switch (source) {
-    case WeightSource::kRbf: return "rbf";
-    case WeightSource::kPhase: return "phase";
-    case WeightSource::kKeyModel: break;
+    case WeightSource::kRbf:
+      return "rbf";
+    case WeightSource::kPhase:
+      return "phase";
+    case WeightSource::kRender:
+      return "render";
+    case WeightSource::kKeyModel:
+      break;
   }
   return "key-model";
 }
@@ -38,9 +43,14 @@ Result<FittedKeyModel> FitKeyModel(const Eigen::MatrixXd& projections, double fp
     if (e.used != eo.estimator) fallback = std::move(e.note);
   }
   FittedKeyModel m;
-  m.estimator = fallback.empty() ? options.estimator : WeightSource::kKeyModel;
+  const bool fell_back = !fallback.empty();
+  // kRender keeps its name: RefineByRendering refines whichever start it gets.
+  m.estimator = !fell_back || options.estimator == WeightSource::kRender ? options.estimator
+                                                                         : WeightSource::kKeyModel;
+  m.variant = fell_back ? KeyModelVariant::kAffine : options.variant;
+  if (fell_back && options.estimator == WeightSource::kRender)
+    fallback += " (the start of the render refinement)";
   m.note = std::move(fallback);
-  m.variant = fallback.empty() ? options.variant : KeyModelVariant::kAffine;
   m.blend = options.blend;
   m.fourier = options.fourier;
   m.keys = keys;
@@ -59,8 +69,7 @@ Result<FittedKeyModel> FitKeyModel(const AnalysisModel& analysis, const std::vec
 }
 
 std::string WeightsSummary(const FittedKeyModel& fit) {
-  if (fit.estimator != WeightSource::kKeyModel)
-    return WeightSourceName(fit.estimator);
+  if (fit.estimator != WeightSource::kKeyModel) return WeightSourceName(fit.estimator);
   return fmt::format("{} key model, condition number {:.3g}", KeyModelVariantName(fit.variant),
                      fit.condition);
 }

@@ -6,22 +6,30 @@ namespace keyanim::app {
 
 WeightEstimator EstimatorOf(WeightSource source, KeyModelVariant variant) {
   if (source == WeightSource::kRbf) return WeightEstimator::kRbf;
-  if (source == WeightSource::kPhase) return WeightEstimator::kPhase;
+  // The render estimator starts from the phase weights: the images'
+  // residual measures that start.
+  if (source == WeightSource::kPhase || source == WeightSource::kRender)
+    return WeightEstimator::kPhase;
   return variant == KeyModelVariant::kLinear ? WeightEstimator::kLinear : WeightEstimator::kAffine;
 }
 
 const char* WeightsName(WeightSource source, KeyModelVariant variant) {
   if (source == WeightSource::kRbf) return "rbf";
   if (source == WeightSource::kPhase) return "phase";
+  if (source == WeightSource::kRender) return "render";
   return variant == KeyModelVariant::kLinear ? "linear key model" : "affine key model";
 }
 
 const char* WeightsName(WeightEstimator used) {
   switch (used) {
-    case WeightEstimator::kLinear: return "linear key model";
-    case WeightEstimator::kAffine: return "affine key model";
-    case WeightEstimator::kRbf: return "rbf";
-    case WeightEstimator::kPhase: break;
+    case WeightEstimator::kLinear:
+      return "linear key model";
+    case WeightEstimator::kAffine:
+      return "affine key model";
+    case WeightEstimator::kRbf:
+      return "rbf";
+    case WeightEstimator::kPhase:
+      break;
   }
   return "phase";
 }

@@ -5,6 +5,7 @@
 #include "keyanim/app/model_input.h"
 #include "keyanim/app/predict.h"
 #include "keyanim/app/prediction_files.h"
+#include "keyanim/app/render_weights.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/exporter/rig_import.h"
 
@@ -38,6 +39,12 @@ Result<PredictResult> RunPredict(const PredictOptions& o) {
   KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, LoadKeyPoses(o.poses, rig, keys));
   Result<FittedKeyModel> fit = FitKeyModel(model.projections, model.fps, poses.key_frames, o.fit);
   if (!fit.ok()) return fit.status().WithContext(BaseName(o.model));
+  if (fit->estimator == WeightSource::kRender) {
+    KEYANIM_ASSIGN_OR_RETURN(const std::string folder, SilhouettesFolderOf(o.model));
+    std::string summary;
+    KEYANIM_RETURN_IF_ERROR(RefineByRendering(rig, poses, folder, &*fit, &summary));
+    r.messages.Info(summary);
+  }
   Result<Prediction> prediction = Predict(*fit, TargetOf(rig), poses);
   if (!prediction.ok()) return prediction.status().WithContext(BaseName(o.model));
   PredictionFileOptions fo;

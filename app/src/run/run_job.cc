@@ -10,6 +10,7 @@
 #include "keyanim/app/model_input.h"
 #include "keyanim/app/next_key.h"
 #include "keyanim/app/prediction_files.h"
+#include "keyanim/app/render_weights.h"
 #include "keyanim/app/report.h"
 #include "keyanim/app/run.h"
 #include "keyanim/app/silhouettes.h"
@@ -162,6 +163,11 @@ Status AddPrediction(const RunOptions& o, const RunFolder& folder, const Rig& ri
   KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, LoadKeyPoses(o.poses, rig, keys));
   KEYANIM_ASSIGN_OR_RETURN(FittedKeyModel fit,
                            FitKeyModel(model.projections, model.fps, poses.key_frames, o.fit));
+  if (fit.estimator == WeightSource::kRender) {
+    std::string summary;
+    KEYANIM_RETURN_IF_ERROR(RefineByRendering(rig, poses, folder.alias.staging, &fit, &summary));
+    messages->Info(folder.alias.InText(summary));
+  }
   KEYANIM_ASSIGN_OR_RETURN(Prediction prediction, Predict(fit, TargetOf(rig), poses));
   PredictionFileOptions fo;
   // The projections came from the video itself: it is the prediction's source.
@@ -190,8 +196,7 @@ void AddFramesToCheck(const RunOptions& o, const ModelInput& model, const std::v
   r->messages.Info(
       Sprintf("frames to check (%s weights, largest silhouette residual): %s; one "
               "more key would help most at frame %d (keyanim keys --suggest)",
-              WeightsName(s->used), FormatKeys(r->frames_to_check).c_str(),
-              s->frame));
+              WeightsName(s->used), FormatKeys(r->frames_to_check).c_str(), s->frame));
 }
 
 // The keys of o.criterion and the key model's condition number for them; a

@@ -46,7 +46,8 @@ using NameTable = std::vector<std::pair<E, std::string>>;
 KEYANIM_ENUM_NAMES_FROM(KeyModelVariant, KeyModelVariantName, KeyModelVariant::kLinear,
                         KeyModelVariant::kAffine);
 KEYANIM_ENUM_NAMES_FROM(app::WeightSource, app::WeightSourceName, app::WeightSource::kKeyModel,
-                        app::WeightSource::kRbf, app::WeightSource::kPhase);
+                        app::WeightSource::kRbf, app::WeightSource::kPhase,
+                        app::WeightSource::kRender);
 KEYANIM_ENUM_NAMES_FROM(BlendSpace, BlendSpaceName, BlendSpace::kEuler, BlendSpace::kQuaternion,
                         BlendSpace::kLogMap);
 KEYANIM_ENUM_NAMES_FROM(KeyCriterion, KeyCriterionName, KeyCriterion::kCondition,

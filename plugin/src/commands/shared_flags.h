@@ -33,8 +33,9 @@ auto KeyModelFlags(app::FitOptions O::*fit) {
   return [=](OptionsBinder<O>& b) {
     b.Flag("estimator", fit, &F::estimator,
            "Weights from: phase (gait-phase interpolation; the affine key model on a clip "
-           "without a gait period), key-model (the study's, --variant) or rbf; "
-           "docs/weights.md compares them",
+           "without a gait period), key-model (the study's, --variant), rbf, or render (phase "
+           "refined by rendering the key poses against the silhouettes); docs/weights.md "
+           "compares them",
            kShowDefault)
         .Flag("variant", fit, &F::variant, "Key model: linear (the study's) or affine",
               kShowDefault)

@@ -7,6 +7,7 @@
 
 #include "keyanim/app/key_model_fit.h"
 #include "keyanim/app/key_poses.h"
+#include "keyanim/app/render_weights.h"
 #include "keyanim/base/file_util.h"
 #include "node_member_command.h"
 
@@ -180,8 +181,9 @@ class PredictCommand : public NodeMemberCommand<std::optional<FittedKeyModel>> {
     FlagSpec estimator = MakeFlag("es", "estimator", ArgType::kString,
                                   "weights from: phase (gait-phase interpolation; the affine "
                                   "key model on a clip without a gait period), keyModel (the "
-                                  "study's) or rbf",
-                                  "phase", {"phase", "keyModel", "rbf"});
+                                  "study's), rbf, or render (phase refined against the "
+                                  "analysis's silhouettes)",
+                                  "phase", {"phase", "keyModel", "rbf", "render"});
     s.SetDescription("fit keyModel1's key model: every frame's weights over the key poses")
         .AddFlag(estimator)
         .AddFlag(variant)
@@ -203,9 +205,10 @@ class PredictCommand : public NodeMemberCommand<std::optional<FittedKeyModel>> {
     KEYANIM_RETURN_IF_ERROR(CheckSameSkeleton(poses, *rig));
     FitOptions fo;
     const std::string estimator = args.GetString("estimator");
-    fo.estimator = estimator == "rbf"     ? app::WeightSource::kRbf
-                   : estimator == "phase" ? app::WeightSource::kPhase
-                                          : app::WeightSource::kKeyModel;
+    fo.estimator = estimator == "rbf"      ? app::WeightSource::kRbf
+                   : estimator == "phase"  ? app::WeightSource::kPhase
+                   : estimator == "render" ? app::WeightSource::kRender
+                                           : app::WeightSource::kKeyModel;
     KEYANIM_ASSIGN_OR_RETURN(fo.variant, ParseKeyModelVariant(args.GetString("variant")));
     KEYANIM_ASSIGN_OR_RETURN(fo.blend, ParseBlendSpace(args.GetString("blend")));
     fo.fourier = args.GetBool("fourier");
@@ -213,10 +216,19 @@ class PredictCommand : public NodeMemberCommand<std::optional<FittedKeyModel>> {
       return FailedPrecondition("-fourier: the analysis has no filtered trajectories (-noFilter)");
     Result<FittedKeyModel> fitted = FitKeyModel(*node->analysis(), node->keys(), fo);
     if (!fitted.ok()) return fitted.status().WithContext(node->analysis()->source_folder);
+    std::string render;
+    if (fitted->estimator == app::WeightSource::kRender) {
+      if (!node->silhouettes())
+        return FailedPrecondition("-estimator render: no silhouettes: run kaSilhouettes first");
+      KEYANIM_RETURN_IF_ERROR(
+          app::RefineByRendering(*rig, poses.poses, *node->silhouettes(), &*fitted, &render));
+      render = "; " + render;
+    }
     SetResult(fmt::format("{} frames, {} keys ({}, {}): {}{}", fitted->num_frames(),
                           fitted->keys.size(), app::WeightSourceName(fitted->estimator),
                           BlendSpaceName(fo.blend), app::WeightsSummary(*fitted),
-                          fitted->note.empty() ? "" : " (note: " + fitted->note + ")"));
+                          fitted->note.empty() ? "" : " (note: " + fitted->note + ")") +
+              render);
     return Apply(host, std::move(*fitted));
   }
 };

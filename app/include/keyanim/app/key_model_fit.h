@@ -25,8 +25,11 @@ inline constexpr BlendSpace kDefaultBlend = BlendSpace::kQuaternion;
 // Where the weights W come from. kKeyModel: the study's key model (the
 // variant below). kRbf, kPhase: the estimators of weights/weight_estimator.h
 // (RBF interpolation over the PCA coordinates; gait-phase interpolation of
-// the key poses), exact at the key frames too. docs/weights.md compares them.
-enum class WeightSource { kKeyModel, kRbf, kPhase };
+// the key poses), exact at the key frames too. kRender: the phase weights,
+// refined by rendering the key poses' blend against the silhouettes
+// (app/render_weights.h; FitKeyModel gives the phase start, RefineByRendering
+// the rest). docs/weights.md compares them.
+enum class WeightSource { kKeyModel, kRbf, kPhase, kRender };
 
 // The default estimator, chosen by the ablation of docs/weights.md: phase has
 // the lowest mean error at every key count, on the tuning clips and on the
@@ -34,7 +37,7 @@ enum class WeightSource { kKeyModel, kRbf, kPhase };
 // model, and FittedKeyModel says so.
 inline constexpr WeightSource kDefaultEstimator = WeightSource::kPhase;
 
-// "key-model", "rbf", "phase": the names of the command line and of OUT.params.json.
+// "key-model", "rbf", "phase", "render": the names of the command line and of OUT.params.json.
 const char* WeightSourceName(WeightSource source);
 
 struct FitOptions {
