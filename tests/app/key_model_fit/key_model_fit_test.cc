@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <string>
 
 #include "keyanim/app/model_input.h"
 
@@ -26,6 +28,7 @@ TEST(KeyModelFit, WeightsAtTheKeysAreTheIdentity) {
   const std::vector<int> keys = {2, 7, 11, 16};
   for (KeyModelVariant v : {KeyModelVariant::kLinear, KeyModelVariant::kAffine}) {
     FitOptions o;
+    o.estimator = WeightSource::kKeyModel;
     o.variant = v;
     Result<FittedKeyModel> fit = FitKeyModel(p, 25.0, keys, o);
     ASSERT_TRUE(fit.ok()) << fit.status().message();
@@ -44,9 +47,47 @@ TEST(KeyModelFit, WeightsAtTheKeysAreTheIdentity) {
 TEST(KeyModelFit, AffineWeightsSumToOne) {
   // The affine model has a constant column: every frame's weights sum to 1.
   FitOptions o;
+  o.estimator = WeightSource::kKeyModel;
   o.variant = KeyModelVariant::kAffine;
   Result<FittedKeyModel> fit = FitKeyModel(RandomProjections(30, 5, 11), 30.0, {1, 9, 17, 25}, o);
   ASSERT_TRUE(fit.ok());
+  for (int f = 0; f < 30; ++f) EXPECT_NEAR(fit->weights.row(f).sum(), 1.0, 1e-9) << f;
+}
+
+// The default estimator is phase. On a clean periodic clip (a loop of period
+// 10 frames, four cycles) a frame one period after a key has that key's phase,
+// so its weights are that key's alone.
+TEST(KeyModelFit, DefaultPhaseWeightsRepeatTheKeysOnePeriodLater) {
+  constexpr double kPi = 3.14159265358979323846;
+  Eigen::MatrixXd p(40, 2);
+  for (int f = 0; f < 40; ++f)
+    p.row(f) << std::cos(2 * kPi * f / 10.0),
+        std::sin(2 * kPi * f / 10.0) + 0.3 * std::sin(4 * kPi * f / 10.0);
+  const std::vector<int> keys = {0, 3, 5, 8};
+  Result<FittedKeyModel> fit = FitKeyModel(p, 30.0, keys, FitOptions());
+  ASSERT_TRUE(fit.ok()) << fit.status().message();
+  EXPECT_EQ(fit->estimator, WeightSource::kPhase);
+  EXPECT_TRUE(fit->note.empty()) << fit->note;
+  EXPECT_EQ(WeightsSummary(*fit), "phase");
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_NEAR(fit->weights(keys[k], j), k == j ? 1.0 : 0.0, 1e-9);
+      EXPECT_NEAR(fit->weights(keys[k] + 10, j), k == j ? 1.0 : 0.0, 0.02) << keys[k] + 10;
+      EXPECT_NEAR(fit->weights(keys[k] + 30, j), k == j ? 1.0 : 0.0, 0.02) << keys[k] + 30;
+    }
+}
+
+// No gait period in random coordinates: the default falls back to the
+// affine key model and the fit says so, for the hosts to print.
+TEST(KeyModelFit, DefaultFallsBackToTheAffineKeyModelAndSaysSo) {
+  FitOptions o;
+  o.variant = KeyModelVariant::kLinear;  // the fallback is the affine model whatever was asked
+  Result<FittedKeyModel> fit = FitKeyModel(RandomProjections(30, 5, 11), 30.0, {1, 9, 17, 25}, o);
+  ASSERT_TRUE(fit.ok()) << fit.status().message();
+  EXPECT_EQ(fit->estimator, WeightSource::kKeyModel);
+  EXPECT_EQ(fit->variant, KeyModelVariant::kAffine);
+  EXPECT_NE(fit->note.find("used the affine key model"), std::string::npos) << fit->note;
+  EXPECT_EQ(WeightsSummary(*fit).rfind("affine key model, condition number ", 0), 0u);
   for (int f = 0; f < 30; ++f) EXPECT_NEAR(fit->weights.row(f).sum(), 1.0, 1e-9) << f;
 }
 
