@@ -8,10 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "keyanim/exporter/rig_import.h"
 #include "keyanim/gl/gl_silhouette_renderer.h"
 #include "keyanim/render/silhouette_renderer.h"
-#include "keyanim/rig/build_pieces.h"
+#include "bench_rig.h"
 #include "test_data.h"
 
 namespace keyanim {
@@ -29,15 +28,9 @@ struct Fixture {
 Fixture& Get() {
   static Fixture f = [] {
     Fixture f;
-    std::string path = testing::DataPath("rigs/horse/horse.glb");
-    if (testing::DataDir().empty() || !std::filesystem::exists(path))
-      path = testing::AssetsDir() + "/rigs/horse_breed/horse_breed.glb";
-    auto rig = ImportRig(path);
-    if (!rig.ok()) return f.error = rig.status().message(), std::move(f);
-    f.rig = std::move(*rig);
-    auto pieces = BuildRigPieces(f.rig);
-    if (!pieces.ok()) return f.error = pieces.status().message(), std::move(f);
-    f.pieces = std::move(*pieces);
+    std::string path;
+    f.error = bench::LoadBenchRig(&f.rig, &f.pieces, &path);
+    if (!f.error.empty()) return f;
     auto r = CreateOffscreenSilhouetteRenderer();
     if (!r.ok()) return f.error = r.status().message(), std::move(f);
     f.renderer = std::move(*r);

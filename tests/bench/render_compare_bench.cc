@@ -10,9 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "keyanim/exporter/rig_import.h"
-#include "keyanim/rig/build_pieces.h"
 #include "keyanim/weights/render_compare.h"
+#include "bench_rig.h"
 #include "test_data.h"
 
 namespace keyanim {
@@ -50,15 +49,9 @@ Eigen::MatrixXd LinearStart(const std::vector<int>& keys, int n) {
 Fixture& Get() {
   static Fixture f = [] {
     Fixture f;
-    std::string path = testing::DataPath("rigs/horse/horse.glb");
-    if (testing::DataDir().empty() || !std::filesystem::exists(path))
-      path = testing::AssetsDir() + "/rigs/horse_breed/horse_breed.glb";
-    auto rig = ImportRig(path);
-    if (!rig.ok()) return f.error = rig.status().message(), std::move(f);
-    f.rig = std::move(*rig);
-    auto pieces = BuildRigPieces(f.rig);
-    if (!pieces.ok()) return f.error = pieces.status().message(), std::move(f);
-    f.pieces = std::move(*pieces);
+    std::string path;
+    f.error = bench::LoadBenchRig(&f.rig, &f.pieces, &path);
+    if (!f.error.empty()) return f;
     std::vector<std::vector<Transform>> all;
     for (const Clip& c : f.rig.clips) all.insert(all.end(), c.frames.begin(), c.frames.end());
     if (all.empty()) return f.error = "rig has no clip", std::move(f);
