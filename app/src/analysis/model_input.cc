@@ -44,9 +44,8 @@ Result<ModelInput> LoadModelInput(const std::string& model_path, bool fourier) {
 Result<ModelInput> ModelInputFromSilhouettes(const Silhouettes& s, bool fourier,
                                              AnalysisModel* model_out) {
   if (s.size() < 2) return FailedPrecondition(s.source + ": fewer than 2 silhouettes");
-  KEYANIM_ASSIGN_OR_RETURN(
-      AnalysisModel model,
-      AnalyzeFrames(SilhouetteMatrix(s), s.width, s.height, KeyModelAnalysisOptions(s.size())));
+  KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, AnalyzeFrames(SilhouetteRows(s), s.width, s.height,
+                                                              KeyModelAnalysisOptions(s.size())));
   ModelInput in = ModelInputOf(model, fourier);
   if (model_out) *model_out = std::move(model);
   return in;

@@ -49,16 +49,13 @@ Status AnalysisModel::Validate() const {
   return Status::Ok();
 }
 
-Result<AnalysisModel> AnalyzeFrames(const Eigen::MatrixXd& frames, int width, int height,
-                                    const AnalysisOptions& options) {
-  KEYANIM_RETURN_IF_ERROR(options.Validate());
-  if (static_cast<Eigen::Index>(width) * height != frames.cols())
-    return InvalidArgument("analyze: frames have " + std::to_string(frames.cols()) +
-                           " pixels, not " + std::to_string(width) + " x " +
-                           std::to_string(height));
-  KEYANIM_ASSIGN_OR_RETURN(PcaResult pca, ComputePca(frames, options.pca));
+namespace {
+
+// The model of a PCA of n frames (+ the filter of its trajectories).
+Result<AnalysisModel> ModelOf(PcaResult pca, int width, int height, Eigen::Index n,
+                              const AnalysisOptions& options) {
   AnalysisModel m;
-  m.width = width, m.height = height, m.num_frames = static_cast<int>(frames.rows());
+  m.width = width, m.height = height, m.num_frames = static_cast<int>(n);
   m.options = options;
   m.mean_image = pca.mean;
   m.components = std::move(pca.components);
@@ -73,6 +70,30 @@ Result<AnalysisModel> AnalyzeFrames(const Eigen::MatrixXd& frames, int width, in
     m.filter_total_energy_kept = f.total_energy_kept;
   }
   return m;
+}
+
+Status CheckFrameSize(Eigen::Index pixels, int width, int height) {
+  if (static_cast<Eigen::Index>(width) * height == pixels) return Status::Ok();
+  return InvalidArgument("analyze: frames have " + std::to_string(pixels) + " pixels, not " +
+                         std::to_string(width) + " x " + std::to_string(height));
+}
+
+}  // namespace
+
+Result<AnalysisModel> AnalyzeFrames(const Eigen::MatrixXd& frames, int width, int height,
+                                    const AnalysisOptions& options) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  KEYANIM_RETURN_IF_ERROR(CheckFrameSize(frames.cols(), width, height));
+  KEYANIM_ASSIGN_OR_RETURN(PcaResult pca, ComputePca(frames, options.pca));
+  return ModelOf(std::move(pca), width, height, frames.rows(), options);
+}
+
+Result<AnalysisModel> AnalyzeFrames(const FrameRows& frames, int width, int height,
+                                    const AnalysisOptions& options) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  KEYANIM_RETURN_IF_ERROR(CheckFrameSize(frames.cols(), width, height));
+  KEYANIM_ASSIGN_OR_RETURN(PcaResult pca, ComputePca(frames, options.pca));
+  return ModelOf(std::move(pca), width, height, frames.rows(), options);
 }
 
 Result<AnalysisModel> AnalyzeSilhouetteFolder(const std::string& folder,
@@ -91,21 +112,23 @@ Result<AnalysisModel> AnalyzeSilhouetteFolder(const std::string& folder,
   if (files.size() < 2)
     return NotFound(dir.string() + ": needs at least 2 silhouette PNGs, found " +
                     std::to_string(files.size()));
-  Eigen::MatrixXd frames;
+  std::vector<uint8_t> bytes;  // n x p, row-major: frame i at i * p
   int w = 0, h = 0;
   for (size_t i = 0; i < files.size(); ++i) {
     KEYANIM_ASSIGN_OR_RETURN(Image im, ReadImage(files[i].string(), 1));
     if (i == 0) {
       w = im.width, h = im.height;
-      frames.resize(static_cast<Eigen::Index>(files.size()), static_cast<Eigen::Index>(w) * h);
+      bytes.resize(files.size() * im.data.size());
     } else if (im.width != w || im.height != h) {
       return InvalidArgument(files[i].filename().string() + ": silhouette is " +
                              std::to_string(im.width) + "x" + std::to_string(im.height) + ", " +
                              files[0].filename().string() + " is " + std::to_string(w) + "x" +
                              std::to_string(h));
     }
-    for (Eigen::Index k = 0; k < frames.cols(); ++k) frames(i, k) = im.data[k] / 255.0;
+    std::copy(im.data.begin(), im.data.end(), bytes.begin() + i * im.data.size());
   }
+  const Eigen::Index p = static_cast<Eigen::Index>(w) * h;
+  const FrameRows frames(bytes.data(), static_cast<Eigen::Index>(files.size()), p);
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel m, AnalyzeFrames(frames, w, h, options));
   m.source_folder = folder;
   for (const auto& f : files) m.frame_files.push_back(f.filename().string());
@@ -117,6 +140,13 @@ Eigen::MatrixXd SilhouetteMatrix(const Silhouettes& s) {
   for (int i = 0; i < s.size(); ++i)
     for (Eigen::Index p = 0; p < x.cols(); ++p) x(i, p) = s.images[i].data[p] / 255.0;
   return x;
+}
+
+FrameRows SilhouetteRows(const Silhouettes& s) {
+  std::vector<const uint8_t*> rows;
+  rows.reserve(s.images.size());
+  for (const Image& im : s.images) rows.push_back(im.data.data());
+  return FrameRows(std::move(rows), static_cast<Eigen::Index>(s.width) * s.height);
 }
 
 std::string ModelArraysPath(const std::string& model_path) {

@@ -75,12 +75,30 @@ Status DensePca(const Eigen::MatrixXd& centred, const PcaOptions& options, PcaRe
   return Status::Ok();
 }
 
+// The double matrix as a row source of one block (the whole matrix).
+class MatrixRows {
+ public:
+  explicit MatrixRows(const Eigen::MatrixXd& x) : x_(x) {}
+  Eigen::Index rows() const { return x_.rows(); }
+  Eigen::Index cols() const { return x_.cols(); }
+  template <class F>
+  void ForEachBlock(F&& f) const {
+    f(Eigen::Index{0}, x_);
+  }
+
+ private:
+  const Eigen::MatrixXd& x_;
+};
+
 // y = A x for A = X_cᵀ X_c (p x p) or X_c X_cᵀ (n x n), whichever is smaller,
-// X_c = X − 1 μᵀ applied on the fly (no centred copy of X).
+// X_c = X − 1 μᵀ applied on the fly (no centred copy of X). Source (MatrixRows
+// or FrameRows) hands X over a block of rows at a time: y accumulates the
+// blocks' products, so no n x p matrix is needed.
+template <class Source>
 class CentredGramOp {
  public:
   using Scalar = double;
-  CentredGramOp(const Eigen::MatrixXd& x, const Eigen::VectorXd& mean)
+  CentredGramOp(const Source& x, const Eigen::VectorXd& mean)
       : x_(x), mean_(mean), pixel_side_(x.cols() <= x.rows()) {}
   Eigen::Index rows() const { return pixel_side_ ? x_.cols() : x_.rows(); }
   Eigen::Index cols() const { return rows(); }
@@ -89,40 +107,93 @@ class CentredGramOp {
     Eigen::Map<const Eigen::VectorXd> v(in, rows());
     Eigen::Map<Eigen::VectorXd> y(out, rows());
     if (pixel_side_) {
-      t_.noalias() = x_ * v;  // X_c v
-      t_.array() -= mean_.dot(v);
-      y.noalias() = x_.transpose() * t_;
-      y -= mean_ * t_.sum();
+      const double mean_v = mean_.dot(v);
+      double t_sum = 0.0;
+      y.setZero();
+      x_.ForEachBlock([&](Eigen::Index, const auto& xb) {
+        t_.noalias() = xb * v;  // the block's rows of X_c v
+        t_.array() -= mean_v;
+        y.noalias() += xb.transpose() * t_;
+        t_sum += t_.sum();
+      });
+      y -= mean_ * t_sum;
     } else {
-      s_.noalias() = x_.transpose() * v;  // X_cᵀ v
-      s_ -= mean_ * v.sum();
-      y.noalias() = x_ * s_;
+      s_.setZero(x_.cols());
+      x_.ForEachBlock([&](Eigen::Index begin, const auto& xb) {
+        s_.noalias() += xb.transpose() * v.segment(begin, xb.rows());
+      });
+      s_ -= mean_ * v.sum();  // X_cᵀ v
+      x_.ForEachBlock([&](Eigen::Index begin, const auto& xb) {
+        y.segment(begin, xb.rows()).noalias() = xb * s_;
+      });
       y.array() -= mean_.dot(s_);
     }
   }
 
  private:
-  const Eigen::MatrixXd& x_;
+  const Source& x_;
   const Eigen::VectorXd& mean_;
   bool pixel_side_;
   mutable Eigen::VectorXd t_, s_;
 };
 
+// ‖X − 1 μᵀ‖², the total energy (trace of XᵀX centred).
+template <class Source>
+double CentredSquaredNorm(const Source& x, const Eigen::VectorXd& mean) {
+  double total = 0.0;
+  x.ForEachBlock([&](Eigen::Index, const auto& xb) {
+    total += (xb.rowwise() - mean.transpose()).squaredNorm();
+  });
+  return total;
+}
+
+// The first nv eigenvectors of the operator as unit components (p x nv):
+// on the frame side E = X_cᵀ U, one pass over the blocks for all of them.
+template <class Source>
+void FillComponents(const Source& x, const CentredGramOp<Source>& op, const Eigen::MatrixXd& u,
+                    int nv, PcaResult* result) {
+  if (op.pixel_side()) {
+    result->components = u.leftCols(nv);
+  } else {
+    result->components.setZero(x.cols(), nv);
+    x.ForEachBlock([&](Eigen::Index begin, const auto& xb) {
+      result->components.noalias() += xb.transpose() * u.block(begin, 0, xb.rows(), nv);
+    });
+    result->components -= result->mean * u.leftCols(nv).colwise().sum();
+  }
+  for (int k = 0; k < nv; ++k) {
+    Eigen::VectorXd e = result->components.col(k);
+    FixSign(&e);
+    result->components.col(k) = e.normalized();
+  }
+}
+
+// (x_i − μ) E for every frame: n x nv.
+template <class Source>
+void FillTrajectories(const Source& x, PcaResult* result) {
+  result->trajectories.resize(x.rows(), result->components.cols());
+  x.ForEachBlock([&](Eigen::Index begin, const auto& xb) {
+    result->trajectories.middleRows(begin, xb.rows()).noalias() = xb * result->components;
+  });
+  result->trajectories.rowwise() -= (result->mean.transpose() * result->components);
+}
+
 // The leading eigenpairs only (implicitly restarted Lanczos, Spectra), enough
 // of them for the energy fraction: the total energy is the trace ‖X_c‖², so
-// the curve is exact for the pairs computed.
-Status PartialPca(const Eigen::MatrixXd& frames, const PcaOptions& options, PcaResult* result) {
-  const Eigen::Index n = frames.rows(), p = frames.cols();
-  const double total = (frames.rowwise() - result->mean.transpose()).squaredNorm();
+// the curve is exact for the pairs computed. result->mean must be set.
+template <class Source>
+Status PartialPca(const Source& frames, const PcaOptions& options, PcaResult* result) {
+  const Eigen::Index n = frames.rows();
+  const double total = CentredSquaredNorm(frames, result->mean);
   if (!(total > 0.0)) return FailedPrecondition("PCA: all frames are identical (no variance)");
-  CentredGramOp op(frames, result->mean);
+  CentredGramOp<Source> op(frames, result->mean);
   // Lanczos needs nev < ncv ≤ dim.
   const Eigen::Index dim = op.rows(), max_rank = std::min<Eigen::Index>(dim - 1, n - 1);
   if (max_rank < 1) return FailedPrecondition("PCA: too few pixels for the partial solver");
   for (Eigen::Index nev = std::min<Eigen::Index>(kPartialComponents, max_rank);;
        nev = std::min(2 * nev, max_rank)) {
     const Eigen::Index ncv = std::min<Eigen::Index>(dim, 2 * nev + 1);
-    Spectra::SymEigsSolver<CentredGramOp> eigs(op, nev, ncv);
+    Spectra::SymEigsSolver<CentredGramOp<Source>> eigs(op, nev, ncv);
     eigs.init();
     eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-12);
     if (eigs.info() != Spectra::CompInfo::Successful)
@@ -135,43 +206,51 @@ Status PartialPca(const Eigen::MatrixXd& frames, const PcaOptions& options, PcaR
     const bool energy_met = result->energy_curve(nv - 1) >= options.energy_fraction - 1e-12;
     const bool all_found = rank < values.size() || nev == max_rank;
     if (!all_found && (!energy_met || options.min_components > rank)) continue;
-    result->components.resize(p, nv);
-    for (int k = 0; k < nv; ++k) {
-      Eigen::VectorXd e;
-      if (op.pixel_side()) {
-        e = eigs.eigenvectors().col(k);
-      } else {
-        const Eigen::VectorXd u = eigs.eigenvectors().col(k);
-        e = frames.transpose() * u - result->mean * u.sum();
-      }
-      FixSign(&e);
-      result->components.col(k) = e.normalized();
-    }
-    result->trajectories = frames * result->components;
-    result->trajectories.rowwise() -= (result->mean.transpose() * result->components);
+    FillComponents(frames, op, eigs.eigenvectors(), nv, result);
+    FillTrajectories(frames, result);
     return Status::Ok();
   }
+}
+
+Status CheckSize(Eigen::Index n, Eigen::Index p) {
+  if (n < 2) return InvalidArgument("PCA needs at least 2 frames, got " + std::to_string(n));
+  if (p < 1) return InvalidArgument("PCA: frames have no pixels");
+  return Status::Ok();
+}
+
+bool UseDense(const PcaOptions& options, Eigen::Index n) {
+  return options.solver == PcaSolver::kDense ||
+         (options.solver == PcaSolver::kAuto && n <= kDensePcaMaxFrames);
 }
 
 }  // namespace
 
 Result<PcaResult> ComputePca(const Eigen::MatrixXd& frames, const PcaOptions& options) {
   KEYANIM_RETURN_IF_ERROR(options.Validate());
-  const Eigen::Index n = frames.rows();
-  if (n < 2) return InvalidArgument("PCA needs at least 2 frames, got " + std::to_string(n));
-  if (frames.cols() < 1) return InvalidArgument("PCA: frames have no pixels");
+  KEYANIM_RETURN_IF_ERROR(CheckSize(frames.rows(), frames.cols()));
   if (!frames.allFinite()) return InvalidArgument("PCA: frames contain NaN or infinite values");
 
   PcaResult result;
   result.mean = frames.colwise().mean().transpose();
-  const bool dense = options.solver == PcaSolver::kDense ||
-                     (options.solver == PcaSolver::kAuto && n <= kDensePcaMaxFrames);
-  if (dense) {
+  if (UseDense(options, frames.rows())) {
     const Eigen::MatrixXd centred = frames.rowwise() - result.mean.transpose();
     KEYANIM_RETURN_IF_ERROR(DensePca(centred, options, &result));
   } else {
-    KEYANIM_RETURN_IF_ERROR(PartialPca(frames, options, &result));
+    KEYANIM_RETURN_IF_ERROR(PartialPca(MatrixRows(frames), options, &result));
   }
+  result.energy_kept = result.energy_curve(result.num_components() - 1);
+  return result;
+}
+
+Result<PcaResult> ComputePca(const FrameRows& frames, const PcaOptions& options) {
+  KEYANIM_RETURN_IF_ERROR(options.Validate());
+  KEYANIM_RETURN_IF_ERROR(CheckSize(frames.rows(), frames.cols()));
+  // The dense solver needs the n x p matrix anyway (and n x n more): the same
+  // doubles as SilhouetteMatrix, so the same result as ComputePca of those.
+  if (UseDense(options, frames.rows())) return ComputePca(frames.ToMatrix(), options);
+  PcaResult result;
+  result.mean = frames.Mean();
+  KEYANIM_RETURN_IF_ERROR(PartialPca(frames, options, &result));
   result.energy_kept = result.energy_curve(result.num_components() - 1);
   return result;
 }

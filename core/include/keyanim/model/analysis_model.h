@@ -15,6 +15,7 @@
 
 #include "keyanim/base/status.h"
 #include "keyanim/model/fourier.h"
+#include "keyanim/model/frame_rows.h"
 #include "keyanim/model/pca.h"
 #include "keyanim/video/silhouettes.h"
 
@@ -59,15 +60,27 @@ struct AnalysisModel {
 
 // The silhouettes as the PCA's input: n x (width * height), row i = frame i,
 // pixel values / 255 in [0, 1] (the same numbers the PNGs on disk give).
+// 8 n p bytes: SilhouetteRows is the same input without the copy.
 Eigen::MatrixXd SilhouetteMatrix(const Silhouettes& silhouettes);
+// The same frames as a view of the silhouettes' bytes (no copy; `silhouettes`
+// must outlive the view and stay unchanged; every image width * height bytes,
+// as Silhouettes::Validate checks).
+FrameRows SilhouetteRows(const Silhouettes& silhouettes);
 
 // PCA (+ filter) of `frames` (n x p, row i = frame i, values in [0, 1]).
 Result<AnalysisModel> AnalyzeFrames(const Eigen::MatrixXd& frames, int width, int height,
                                     const AnalysisOptions& options = {});
+// The same of 8-bit frames (ComputePca's FrameRows overload): bit-identical to
+// AnalyzeFrames(frames.ToMatrix(), ...) up to kDensePcaMaxFrames frames; longer
+// clips need no n x p matrix of doubles (the model's own arrays are p x nv and
+// n x nv).
+Result<AnalysisModel> AnalyzeFrames(const FrameRows& frames, int width, int height,
+                                    const AnalysisOptions& options = {});
 
 // The silhouette PNGs of `folder`: `folder/silhouettes/*.png` when that
 // sub-folder exists, else `folder/*.png`, sorted by name, read as 8-bit grey
-// and scaled to [0, 1]. NotFound for no images; InvalidArgument naming the
+// and scaled to [0, 1]. Holds the images as bytes (p per frame) and analyses
+// them as FrameRows. NotFound for no images; InvalidArgument naming the
 // first file whose size differs.
 Result<AnalysisModel> AnalyzeSilhouetteFolder(const std::string& folder,
                                               const AnalysisOptions& options = {});

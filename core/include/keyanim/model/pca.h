@@ -2,17 +2,22 @@
 // p = pixels), centred on the mean image. The principal components are the
 // eigenvectors of XᵀX.
 //  - n ≤ kDensePcaMaxFrames: every eigenpair, from the n x n Gram matrix X Xᵀ
-//    (snapshot method); memory O(n p + n²).
+//    (snapshot method); memory O(n p + n²) doubles (a FrameRows input is first
+//    made the n x p matrix).
 //  - longer clips: only the leading eigenpairs (at least kPartialComponents, as
 //    many more as the energy fraction and min_components need), by implicitly
-//    restarted Lanczos on XᵀX or X Xᵀ (the smaller), centring on the fly; memory
-//    O(min(n, p) · components) beyond the input. The energy curve stays exact
-//    (the total is the trace ‖X‖²) but covers the computed eigenvalues only.
+//    restarted Lanczos on XᵀX or X Xᵀ (the smaller), centring on the fly and
+//    reading X a block of rows at a time. Memory beyond the input:
+//    O(min(n, p) · components + n · components) doubles and, for a FrameRows
+//    input, one block of kFrameBlockRows x p doubles: no n x p matrix of
+//    doubles. The energy curve stays exact (the total is the trace ‖X‖²) but
+//    covers the computed eigenvalues only.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "keyanim/base/status.h"
+#include "keyanim/model/frame_rows.h"
 
 namespace keyanim {
 
@@ -54,5 +59,10 @@ struct PcaResult {
 // Errors: InvalidArgument for bad options, fewer than 2 frames, non-finite
 // values; FailedPrecondition when all frames are identical (no variance).
 Result<PcaResult> ComputePca(const Eigen::MatrixXd& frames, const PcaOptions& options = {});
+// The same PCA of 8-bit frames (n x p bytes, read as byte / 255): on the
+// dense path bit-identical to ComputePca(frames.ToMatrix()); on the partial
+// path equal to it to rounding (the blocks sum in another order), with no
+// n x p matrix of doubles. `frames` is only read, during the call.
+Result<PcaResult> ComputePca(const FrameRows& frames, const PcaOptions& options = {});
 
 }  // namespace keyanim

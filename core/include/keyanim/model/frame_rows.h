@@ -1,0 +1,62 @@
+// A clip's frames as the PCA's input without an n x p matrix of doubles
+// (docs/method.md §3): n rows of p 8-bit pixels, read as byte / 255.0 in
+// [0, 1], the same doubles SilhouetteMatrix gives. A long clip's partial PCA
+// reads them a block of rows at a time, so its memory beyond the bytes
+// (p bytes per frame) is one block (kFrameBlockRows x p doubles), not 8 n p.
+//
+// A view: it holds one pointer per frame and owns no pixel; the bytes it was
+// made from must outlive it and stay unchanged while it is in use.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace keyanim {
+
+// Rows per converted block: 256 x 4,608 pixels of doubles are 9.4 MB, few
+// enough for a cache, many enough that the block products run as BLAS-2/3.
+constexpr Eigen::Index kFrameBlockRows = 256;
+
+class FrameRows {
+ public:
+  // A block of rows as doubles: count x p, row-major (a row is a frame, as in the bytes).
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  FrameRows() = default;
+  // rows[i] points at frame i's `pixels` bytes (row-major image pixels).
+  FrameRows(std::vector<const uint8_t*> rows, Eigen::Index pixels);
+  // One contiguous row-major block: frame i's pixels at data + i * pixels.
+  FrameRows(const uint8_t* data, Eigen::Index frames, Eigen::Index pixels);
+
+  Eigen::Index rows() const { return static_cast<Eigen::Index>(rows_.size()); }  // n
+  Eigen::Index cols() const { return pixels_; }                                  // p
+  // Frame i's bytes (p of them).
+  const uint8_t* row(Eigen::Index i) const { return rows_[static_cast<size_t>(i)]; }
+
+  // Rows [begin, begin + count) scaled to [0, 1] into *block (resized to count x p).
+  void ToBlock(Eigen::Index begin, Eigen::Index count, Block* block) const;
+  // Every row: n x p, the dense solver's input (8 n p bytes; for bounded clips).
+  Eigen::MatrixXd ToMatrix() const;
+  // The mean frame, p values in [0, 1], from exact integer sums of the bytes.
+  Eigen::VectorXd Mean() const;
+
+  // Calls f(begin, block) for consecutive blocks of at most kFrameBlockRows
+  // rows, in order; `block` (Block) is reused between calls.
+  template <class F>
+  void ForEachBlock(F&& f) const {
+    Block block;
+    for (Eigen::Index begin = 0; begin < rows(); begin += kFrameBlockRows) {
+      const Eigen::Index count = std::min(kFrameBlockRows, rows() - begin);
+      ToBlock(begin, count, &block);
+      f(begin, static_cast<const Block&>(block));
+    }
+  }
+
+ private:
+  std::vector<const uint8_t*> rows_;
+  Eigen::Index pixels_ = 0;
+};
+
+}  // namespace keyanim
