@@ -1,8 +1,24 @@
 #include "keyanim/model/frame_rows.h"
 
+#include <array>
 #include <utility>
 
 namespace keyanim {
+
+namespace {
+
+// byte / 255.0 for every byte: the same doubles as a division (SilhouetteMatrix),
+// at the cost of a load (a division per pixel was half the partial PCA's time).
+const std::array<double, 256>& ByteScale() {
+  static const std::array<double, 256> table = [] {
+    std::array<double, 256> t{};
+    for (int b = 0; b < 256; ++b) t[static_cast<size_t>(b)] = b / 255.0;
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
 
 FrameRows::FrameRows(std::vector<const uint8_t*> rows, Eigen::Index pixels)
     : rows_(std::move(rows)), pixels_(pixels) {}
@@ -14,20 +30,21 @@ FrameRows::FrameRows(const uint8_t* data, Eigen::Index frames, Eigen::Index pixe
 }
 
 void FrameRows::ToBlock(Eigen::Index begin, Eigen::Index count, Block* block) const {
+  const std::array<double, 256>& scale = ByteScale();
   block->resize(count, pixels_);
   for (Eigen::Index r = 0; r < count; ++r) {
     const uint8_t* in = row(begin + r);
     double* out = block->data() + r * pixels_;
-    // Division, not a multiplication by 1/255: the same doubles as SilhouetteMatrix.
-    for (Eigen::Index k = 0; k < pixels_; ++k) out[k] = in[k] / 255.0;
+    for (Eigen::Index k = 0; k < pixels_; ++k) out[k] = scale[in[k]];
   }
 }
 
 Eigen::MatrixXd FrameRows::ToMatrix() const {
+  const std::array<double, 256>& scale = ByteScale();
   Eigen::MatrixXd x(rows(), pixels_);
   for (Eigen::Index i = 0; i < rows(); ++i) {
     const uint8_t* in = row(i);
-    for (Eigen::Index k = 0; k < pixels_; ++k) x(i, k) = in[k] / 255.0;
+    for (Eigen::Index k = 0; k < pixels_; ++k) x(i, k) = scale[in[k]];
   }
   return x;
 }
