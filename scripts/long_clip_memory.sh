@@ -9,9 +9,13 @@
 #
 # Prints one line per clip, size and stage: peak RSS (/usr/bin/time -v,
 # "Maximum resident set size"), wall and user time. The clips (~0.25 GB) and
-# outputs go to WORK_DIR (default: a fresh folder under /tmp). Memory should
-# stay flat in the length apart from the silhouettes (n x 4,608 bytes) and,
-# in analyze, the n x p matrix of doubles (8 n p bytes: 369 MB at 10,000).
+# outputs go to WORK_DIR (default: a fresh folder under /tmp). Past 2,000
+# frames analyze's PCA reads the 8-bit silhouettes a block of rows at a time
+# (core FrameRows), so its memory grows only by the silhouettes' bytes
+# (4,608 a frame), the frame names and the n x nv trajectories (raw and
+# filtered, 16 nv bytes a frame): ~155 MB at 10,000 frames, below the dense
+# path's ~190-210 MB at 1,000 (its n x p and n x n doubles are bounded by
+# the 2,000-frame cap).
 # Say the load (uptime) with any figure: the machine's cores are shared.
 set -euo pipefail
 [[ $# -ge 1 ]] || { echo "usage: $0 KEYANIM [DATA_DIR] [WORK_DIR]" >&2; exit 2; }
