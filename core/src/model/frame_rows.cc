@@ -21,44 +21,68 @@ const std::array<double, 256>& ByteScale() {
 }  // namespace
 
 FrameRows::FrameRows(std::vector<const uint8_t*> rows, Eigen::Index pixels)
-    : rows_(std::move(rows)), pixels_(pixels) {}
+    : rows_(std::move(rows)), width_(pixels) {}
 
 FrameRows::FrameRows(const uint8_t* data, Eigen::Index frames, Eigen::Index pixels)
-    : pixels_(pixels) {
+    : width_(pixels) {
   rows_.reserve(static_cast<size_t>(frames));
   for (Eigen::Index i = 0; i < frames; ++i) rows_.push_back(data + i * pixels);
 }
 
+FrameRows FrameRows::Pixels(const std::vector<Eigen::Index>& pixels) const {
+  FrameRows view = *this;
+  view.pixels_.clear();
+  for (Eigen::Index k : pixels)
+    view.pixels_.push_back(pixels_.empty() ? k : pixels_[static_cast<size_t>(k)]);
+  return view;
+}
+
+std::vector<Eigen::Index> FrameRows::VaryingPixels() const {
+  std::vector<Eigen::Index> varying;
+  for (Eigen::Index k = 0; k < cols(); ++k) {
+    const uint8_t first = At(0, k);
+    for (Eigen::Index i = 1; i < rows(); ++i) {
+      if (At(i, k) != first) {
+        varying.push_back(k);
+        break;
+      }
+    }
+  }
+  return varying;
+}
+
 void FrameRows::ToBlock(Eigen::Index begin, Eigen::Index count, Block* block) const {
   const std::array<double, 256>& scale = ByteScale();
-  block->resize(count, pixels_);
+  const Eigen::Index p = cols();
+  block->resize(count, p);
   for (Eigen::Index r = 0; r < count; ++r) {
-    const uint8_t* in = row(begin + r);
-    double* out = block->data() + r * pixels_;
-    for (Eigen::Index k = 0; k < pixels_; ++k) out[k] = scale[in[k]];
+    const uint8_t* in = rows_[static_cast<size_t>(begin + r)];
+    double* out = block->data() + r * p;
+    if (pixels_.empty()) {
+      for (Eigen::Index k = 0; k < p; ++k) out[k] = scale[in[k]];
+    } else {
+      for (Eigen::Index k = 0; k < p; ++k) out[k] = scale[in[pixels_[static_cast<size_t>(k)]]];
+    }
   }
 }
 
 Eigen::MatrixXd FrameRows::ToMatrix() const {
   const std::array<double, 256>& scale = ByteScale();
-  Eigen::MatrixXd x(rows(), pixels_);
-  for (Eigen::Index i = 0; i < rows(); ++i) {
-    const uint8_t* in = row(i);
-    for (Eigen::Index k = 0; k < pixels_; ++k) x(i, k) = scale[in[k]];
-  }
+  Eigen::MatrixXd x(rows(), cols());
+  for (Eigen::Index i = 0; i < rows(); ++i)
+    for (Eigen::Index k = 0; k < cols(); ++k) x(i, k) = scale[At(i, k)];
   return x;
 }
 
 Eigen::VectorXd FrameRows::Mean() const {
   // 64-bit sums of bytes are exact for any clip that fits in memory.
-  std::vector<int64_t> sums(static_cast<size_t>(pixels_), 0);
-  for (Eigen::Index i = 0; i < rows(); ++i) {
-    const uint8_t* in = row(i);
-    for (Eigen::Index k = 0; k < pixels_; ++k) sums[static_cast<size_t>(k)] += in[k];
-  }
-  Eigen::VectorXd mean(pixels_);
+  const Eigen::Index p = cols();
+  std::vector<int64_t> sums(static_cast<size_t>(p), 0);
+  for (Eigen::Index i = 0; i < rows(); ++i)
+    for (Eigen::Index k = 0; k < p; ++k) sums[static_cast<size_t>(k)] += At(i, k);
+  Eigen::VectorXd mean(p);
   const double scale = 255.0 * static_cast<double>(rows());
-  for (Eigen::Index k = 0; k < pixels_; ++k)
+  for (Eigen::Index k = 0; k < p; ++k)
     mean(k) = static_cast<double>(sums[static_cast<size_t>(k)]) / scale;
   return mean;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace keyanim {
 
@@ -242,6 +243,32 @@ Result<PcaResult> ComputePca(const Eigen::MatrixXd& frames, const PcaOptions& op
   return result;
 }
 
+namespace {
+
+// The partial PCA of the pixels that vary only: a pixel equal in every frame
+// is 0 in X_c (its byte's mean is exactly its value), so it adds nothing to
+// X_cᵀ X_c and is 0 in every component. A silhouette crop's border is most of
+// the frame (55 % of a fixed-camera 96 x 48 crop), and each Lanczos step reads
+// only the rest. False when the solve reached all q - 1 pairs Lanczos can give
+// (the rank may be q): the caller then solves on every pixel.
+Result<bool> PartialPcaOfVarying(const FrameRows& frames, const std::vector<Eigen::Index>& varying,
+                                 const PcaOptions& options, PcaResult* result) {
+  const FrameRows sub = frames.Pixels(varying);
+  PcaResult r;
+  r.mean = sub.Mean();
+  KEYANIM_RETURN_IF_ERROR(PartialPca(sub, options, &r));
+  if (r.eigenvalues.size() >= static_cast<Eigen::Index>(varying.size()) - 1) return false;
+  result->components.setZero(frames.cols(), r.components.cols());
+  for (size_t j = 0; j < varying.size(); ++j)
+    result->components.row(varying[j]) = r.components.row(static_cast<Eigen::Index>(j));
+  result->eigenvalues = std::move(r.eigenvalues);
+  result->energy_curve = std::move(r.energy_curve);
+  result->trajectories = std::move(r.trajectories);
+  return true;
+}
+
+}  // namespace
+
 Result<PcaResult> ComputePca(const FrameRows& frames, const PcaOptions& options) {
   KEYANIM_RETURN_IF_ERROR(options.Validate());
   KEYANIM_RETURN_IF_ERROR(CheckSize(frames.rows(), frames.cols()));
@@ -250,7 +277,13 @@ Result<PcaResult> ComputePca(const FrameRows& frames, const PcaOptions& options)
   if (UseDense(options, frames.rows())) return ComputePca(frames.ToMatrix(), options);
   PcaResult result;
   result.mean = frames.Mean();
-  KEYANIM_RETURN_IF_ERROR(PartialPca(frames, options, &result));
+  const std::vector<Eigen::Index> varying = frames.VaryingPixels();
+  if (varying.empty()) return FailedPrecondition("PCA: all frames are identical (no variance)");
+  bool solved = false;
+  if (static_cast<Eigen::Index>(varying.size()) < frames.cols()) {
+    KEYANIM_ASSIGN_OR_RETURN(solved, PartialPcaOfVarying(frames, varying, options, &result));
+  }
+  if (!solved) KEYANIM_RETURN_IF_ERROR(PartialPca(frames, options, &result));
   result.energy_kept = result.energy_curve(result.num_components() - 1);
   return result;
 }

@@ -103,6 +103,56 @@ TEST(FrameRows, PartialPcaMatchesTheDoubleMatrix) {
   }
 }
 
+// Pixels equal in every frame (a crop's empty border) are left out of the
+// partial solve and are 0 in every component; the rest equals the solve on
+// every pixel of the double matrix.
+TEST(FrameRows, PartialPcaSkipsConstantPixels) {
+  const int n = 700, p = 120;
+  std::vector<uint8_t> bytes = QuantisedFrames(n, p, 4);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 45; ++k) bytes[static_cast<size_t>(i) * p + k] = k < 30 ? 0 : 255;
+  const FrameRows rows(bytes.data(), n, p);
+  EXPECT_EQ(rows.VaryingPixels().size(), static_cast<size_t>(p - 45));
+  EXPECT_EQ(rows.Pixels({1, 50}).ToMatrix(), rows.ToMatrix()(Eigen::all, {1, 50}));
+  PcaOptions o;
+  o.solver = PcaSolver::kPartial;
+  o.min_components = 30;
+  auto r = ComputePca(rows, o);
+  auto m = ComputePca(rows.ToMatrix(), o);
+  ASSERT_TRUE(r.ok() && m.ok()) << r.status().message();
+  ASSERT_EQ(r->num_components(), m->num_components());
+  ASSERT_EQ(r->eigenvalues.size(), m->eigenvalues.size());
+  EXPECT_EQ(r->components.topRows(45).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(r->mean.head(30).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(r->mean(40), 1.0);
+  for (int k = 0; k < r->eigenvalues.size(); ++k)
+    EXPECT_NEAR(r->eigenvalues(k), m->eigenvalues(k), 1e-8 * m->eigenvalues(k)) << k;
+  for (int k = 0; k < r->num_components(); ++k)
+    EXPECT_LT(SignFreeDistance(r->components.col(k), m->components.col(k)), 1e-8) << k;
+}
+
+// Three varying pixels have rank 3, but Lanczos on their 3 x 3 problem gives
+// at most 2 pairs: the solve falls back to every pixel and finds all three.
+TEST(FrameRows, FewVaryingPixelsFallBackToEveryPixel) {
+  const int n = 300, p = 40;
+  std::vector<uint8_t> bytes(static_cast<size_t>(n) * p, 9);
+  std::mt19937 rng(2);
+  for (int i = 0; i < n; ++i)
+    for (int k : {3, 17, 30}) bytes[static_cast<size_t>(i) * p + k] = rng() % 256;
+  const FrameRows rows(bytes.data(), n, p);
+  PcaOptions o;
+  o.solver = PcaSolver::kPartial;
+  o.energy_fraction = 1.0;
+  auto r = ComputePca(rows, o);
+  o.solver = PcaSolver::kDense;
+  auto d = ComputePca(rows.ToMatrix(), o);
+  ASSERT_TRUE(r.ok() && d.ok()) << r.status().message();
+  ASSERT_EQ(d->eigenvalues.size(), 3);
+  ASSERT_EQ(r->eigenvalues.size(), 3);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(r->eigenvalues(k), d->eigenvalues(k), 1e-8 * d->eigenvalues(k)) << k;
+}
+
 // Up to kDensePcaMaxFrames frames the 8-bit input takes the dense path on the
 // same doubles: the model is bit-identical to the double matrix's.
 TEST(FrameRows, DenseAnalysisIsBitIdentical) {

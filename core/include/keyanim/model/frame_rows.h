@@ -31,9 +31,16 @@ class FrameRows {
   FrameRows(const uint8_t* data, Eigen::Index frames, Eigen::Index pixels);
 
   Eigen::Index rows() const { return static_cast<Eigen::Index>(rows_.size()); }  // n
-  Eigen::Index cols() const { return pixels_; }                                  // p
-  // Frame i's bytes (p of them).
-  const uint8_t* row(Eigen::Index i) const { return rows_[static_cast<size_t>(i)]; }
+  // p: the pixels read (all of a frame's, or those Pixels chose).
+  Eigen::Index cols() const {
+    return pixels_.empty() ? width_ : static_cast<Eigen::Index>(pixels_.size());
+  }
+
+  // The same frames restricted to `pixels` (indices into this view's pixels,
+  // increasing): a view of the same bytes.
+  FrameRows Pixels(const std::vector<Eigen::Index>& pixels) const;
+  // The pixels whose byte differs between two frames, increasing.
+  std::vector<Eigen::Index> VaryingPixels() const;
 
   // Rows [begin, begin + count) scaled to [0, 1] into *block (resized to count x p).
   void ToBlock(Eigen::Index begin, Eigen::Index count, Block* block) const;
@@ -55,8 +62,15 @@ class FrameRows {
   }
 
  private:
+  // Byte k of row i's view: rows_[i][k] or rows_[i][pixels_[k]].
+  uint8_t At(Eigen::Index i, Eigen::Index k) const {
+    const uint8_t* r = rows_[static_cast<size_t>(i)];
+    return pixels_.empty() ? r[k] : r[pixels_[static_cast<size_t>(k)]];
+  }
+
   std::vector<const uint8_t*> rows_;
-  Eigen::Index pixels_ = 0;
+  Eigen::Index width_ = 0;            // bytes a frame
+  std::vector<Eigen::Index> pixels_;  // the view's pixels; empty: all width_ of them
 };
 
 }  // namespace keyanim
