@@ -61,8 +61,9 @@ struct PcaResult {
 Result<PcaResult> ComputePca(const Eigen::MatrixXd& frames, const PcaOptions& options = {});
 // The same PCA of 8-bit frames (n x p bytes, read as byte / 255): on the
 // dense path bit-identical to ComputePca(frames.ToMatrix()); on the partial
-// path equal to it to rounding (the blocks sum in another order), with no
-// n x p matrix of doubles. `frames` is only read, during the call.
+// path equal to it to rounding (the blocks sum in another order; pixels equal
+// in every frame, exactly 0 once centred, are left out of the Lanczos
+// solve), with no n x p matrix of doubles. `frames` is only read, during the call.
 Result<PcaResult> ComputePca(const FrameRows& frames, const PcaOptions& options = {});
 
 }  // namespace keyanim
