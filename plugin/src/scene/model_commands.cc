@@ -68,7 +68,7 @@ class AnalyzeCommand : public NodeMemberCommand<std::optional<AnalysisModel>> {
     ao.pca.energy_fraction = args.GetDouble("energy");
     ao.fourier_filter = !args.GetBool("noFilter");
     KEYANIM_RETURN_IF_ERROR(ao.Validate());
-    Result<AnalysisModel> model = AnalyzeFrames(SilhouetteMatrix(s), s.width, s.height, ao);
+    Result<AnalysisModel> model = AnalyzeFrames(SilhouetteRows(s), s.width, s.height, ao);
     if (!model.ok()) return model.status().WithContext(s.source);
     model->source_folder = s.source;
     SetResult(fmt::format("{} frames: {} components keep {:.1f}% of the energy", model->num_frames,
