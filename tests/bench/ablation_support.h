@@ -44,4 +44,16 @@ void RenderRows(const std::string& clip, const std::string& source, const Rig& r
                 const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options,
                 bool self_rendered = false);
 
+// The next key from the rendered agreement (keys/agreement_next_key.h,
+// weights/rendered_agreement.h) against today's silhouette-residual
+// suggestion (keys/next_key.h) and the condition criterion's 5 keys `k5`,
+// after the 4 keys `k4` (labelled `base`), phase weights, the truth's poses at
+// the keys. Prints one Markdown row: each suggestion's 5th key and the
+// phase estimator's error with it, the oracle's 5th, the agreement's mean
+// and the seconds the agreements took.
+void AgreementSuggestRow(const std::string& clip, const std::string& source,
+                         const std::string& base, const Rig& rig, const Clip& truth,
+                         const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
+                         const std::vector<int>& k4, const std::vector<int>& k5);
+
 }  // namespace keyanim

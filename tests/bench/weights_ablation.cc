@@ -22,7 +22,7 @@
 //
 // Usage: weights_ablation [--clips a,b] [--sources exact,own] [--keys 4,8]
 //                         [--cache DIR]   (projections and keys are cached there)
-//                         [--suggest 1]
+//                         [--suggest 1|agreement|agreement-phase]
 //                         [--render 1 [--render-prior W] [--render-smooth W]
 //                          [--proxies pieces,ellipsoids] [--render-pairs all|active]
 //                          [--render-self 1]]  (observations drawn by the generator)
@@ -430,6 +430,35 @@ int RenderTable(std::map<std::string, std::string>& args, const std::vector<std:
   return 0;
 }
 
+// --suggest agreement|agreement-phase: the rendered agreement's next key
+// after the 4 condition (or phase-criterion) keys (ablation_support.h).
+int AgreementTable(const std::string& mode, const std::vector<std::string>& clips,
+                   const std::vector<std::string>& sources, const fs::path& data,
+                   const fs::path& cache) {
+  std::printf(
+      "| clip | source | 4 keys | error | residual 5th | error | lowest 5th | error | reach 5th | "
+      "error | lowest (no key residuals) | error | reach (no key residuals) | error | 5 "
+      "condition keys: error | oracle 5th | error | agreement (no key residuals) | time |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  ForEachClipSource(clips, sources, data, cache, /*report=*/true,
+                    [&](const std::string& clip, const std::string& source, const ClipTruth& d,
+                        const Eigen::MatrixXd& p) {
+                      const std::string tag = clip + "." + source;
+                      Result<std::vector<int>> k4 = ConditionKeys(p, 4, tag, cache);
+                      Result<std::vector<int>> k5 = ConditionKeys(p, 5, tag, cache);
+                      Result<Eigen::MatrixXd> x = Crops(data / "clips" / clip, source, cache);
+                      if (!k4.ok() || !k5.ok() || !x.ok()) return;
+                      std::string base = "condition";
+                      if (mode == "agreement-phase") {
+                        Result<PhaseKeyResult> pk = SelectKeysByPhase(p, 4);
+                        if (!pk.ok()) return;
+                        *k4 = pk->keys, base = "phase";
+                      }
+                      AgreementSuggestRow(clip, source, base, d.rig, d.truth, p, *x, *k4, *k5);
+                    });
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -468,6 +497,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (args.count("--render")) return RenderTable(args, clips, sources, data, cache, key_counts);
+  if (args.count("--suggest") && args["--suggest"] != "1")
+    return AgreementTable(args["--suggest"], clips, sources, data, cache);
   if (args.count("--suggest")) {
     std::printf(
         "| clip | source | estimator | 4 condition keys | error | suggested 5th | error | "
