@@ -47,8 +47,8 @@ Result<AgreementKeySuggestion> SuggestKeyByAgreement(const Eigen::VectorXd& agre
     return FailedPrecondition("next key: every frame is already a key");
   const bool reach = options.rule == AgreementKeyRule::kReach;
   if (reach && coords.rows() != n)
-    return InvalidArgument("next key: " + std::to_string(coords.rows()) +
-                           " coordinate rows for " + std::to_string(n) + " frames");
+    return InvalidArgument("next key: " + std::to_string(coords.rows()) + " coordinate rows for " +
+                           std::to_string(n) + " frames");
   AgreementKeySuggestion s;
   s.doubt = (options.reference - agreement.array()).cwiseMax(0.0).cwiseMin(1.0).matrix();
   s.score = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());

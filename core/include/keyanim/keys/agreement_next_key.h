@@ -2,8 +2,8 @@
 // the frame where one more key would help most, judged by how well each
 // frame's predicted pose, rendered, matches its silhouette (docs/weights.md
 // "The next key"). The per-frame doubt is d_f = reference − agreement_f
-// (clamped to [0, 1], reference = options.reference): the part of the frame's silhouette the blend of the current key
-// poses does not explain.
+// (clamped to [0, 1], reference = options.reference): the part of the frame's silhouette the blend
+// of the current key poses does not explain.
 //
 // Rules:
 //  * kLowest: argmax_c d_c over the non-key frames: the frame the prediction
