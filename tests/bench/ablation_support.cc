@@ -237,7 +237,8 @@ Status AgreementSuggestRowOrError(const std::string& clip, const std::string& so
   KEYANIM_ASSIGN_OR_RETURN(NextKeySuggestion today, SuggestNextKey(p, k4, no));
   std::vector<int> frames = {today.frame};
   for (const RenderedAgreement* a : {&with_res, &raw})
-    for (AgreementKeyRule rule : {AgreementKeyRule::kLowest, AgreementKeyRule::kReach}) {
+    for (AgreementKeyRule rule :
+         {AgreementKeyRule::kLowest, AgreementKeyRule::kReach, AgreementKeyRule::kGap}) {
       AgreementKeyOptions ao;
       ao.rule = rule;
       ao.estimator = wo;

@@ -437,9 +437,10 @@ int AgreementTable(const std::string& mode, const std::vector<std::string>& clip
                    const fs::path& cache) {
   std::printf(
       "| clip | source | 4 keys | error | residual 5th | error | lowest 5th | error | reach 5th | "
-      "error | lowest (no key residuals) | error | reach (no key residuals) | error | 5 "
-      "condition keys: error | oracle 5th | error | agreement (no key residuals) | time |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "error | gap 5th | error | without key residuals: lowest 5th | error | reach 5th | error | "
+      "gap 5th | error | 5 condition keys: error | oracle 5th | error | agreement (without) | "
+      "time |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+      "---|---|---|\n");
   ForEachClipSource(clips, sources, data, cache, /*report=*/true,
                     [&](const std::string& clip, const std::string& source, const ClipTruth& d,
                         const Eigen::MatrixXd& p) {

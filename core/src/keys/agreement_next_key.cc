@@ -23,10 +23,33 @@ Result<Eigen::MatrixXd> WeightsFor(const Eigen::MatrixXd& coords, const std::vec
   return PhaseInterpolationWeights(first.phase.phase, keys, options.phase);
 }
 
+// Distance of frame c to the nearest key: cyclic in the gait phase (cycles)
+// when the estimate has one, else in time as a fraction of the clip.
+double GapToKeys(int c, const std::vector<int>& keys, const WeightEstimate& first, int n) {
+  double best = 1e300;
+  for (int k : keys) {
+    double d = std::abs(c - k) / static_cast<double>(n);
+    if (first.used == WeightEstimator::kPhase) {
+      const double x = first.phase.phase[c] - first.phase.phase[k];
+      d = std::abs(x - std::round(x));
+    }
+    best = std::min(best, d);
+  }
+  return best;
+}
+
 }  // namespace
 
 const char* AgreementKeyRuleName(AgreementKeyRule r) {
-  return r == AgreementKeyRule::kLowest ? "lowest" : "reach";
+  switch (r) {
+    case AgreementKeyRule::kLowest:
+      return "lowest";
+    case AgreementKeyRule::kReach:
+      return "reach";
+    case AgreementKeyRule::kGap:
+      return "gap";
+  }
+  return "?";
 }
 
 Result<AgreementKeySuggestion> SuggestKeyByAgreement(const Eigen::VectorXd& agreement,
@@ -46,14 +69,15 @@ Result<AgreementKeySuggestion> SuggestKeyByAgreement(const Eigen::VectorXd& agre
   if (static_cast<int>(keys.size()) >= n)
     return FailedPrecondition("next key: every frame is already a key");
   const bool reach = options.rule == AgreementKeyRule::kReach;
-  if (reach && coords.rows() != n)
+  const bool fit = options.rule != AgreementKeyRule::kLowest;
+  if (fit && coords.rows() != n)
     return InvalidArgument("next key: " + std::to_string(coords.rows()) + " coordinate rows for " +
                            std::to_string(n) + " frames");
   AgreementKeySuggestion s;
   s.doubt = (options.reference - agreement.array()).cwiseMax(0.0).cwiseMin(1.0).matrix();
   s.score = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
   WeightEstimate first;
-  if (reach) {
+  if (fit) {
     KEYANIM_ASSIGN_OR_RETURN(first, EstimateWeights(coords, keys, options.estimator));
     s.used = first.used;
   }
@@ -61,8 +85,10 @@ Result<AgreementKeySuggestion> SuggestKeyByAgreement(const Eigen::VectorXd& agre
   with.push_back(0);
   for (int c = 0; c < n; ++c) {
     if (std::find(keys.begin(), keys.end(), c) != keys.end()) continue;
-    if (!reach) {
+    if (!fit) {
       s.score[c] = s.doubt[c];
+    } else if (!reach) {
+      s.score[c] = s.doubt[c] * GapToKeys(c, keys, first, n);
     } else {
       with.back() = c;
       Result<Eigen::MatrixXd> w = WeightsFor(coords, with, options.estimator, first);

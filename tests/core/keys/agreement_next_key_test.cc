@@ -73,6 +73,47 @@ TEST(AgreementNextKey, ReferenceDiscountsTheProxiesOwnMismatch) {
   EXPECT_EQ(s->frame, 4);
 }
 
+// kGap with the affine model (no phase): δ_c = min_k |c − k| / n, keys {0, 1}
+// of 5 frames: δ = 1/5, 2/5, 3/5 for frames 2, 3, 4. Doubt {0.5, 0.3, 0.15}
+// there: scores 0.1, 0.12, 0.09; the lowest agreement (frame 2) sits beside
+// a key, frame 3 is picked.
+TEST(AgreementNextKey, GapWeighsTheDoubtByTheDistanceToTheKeys) {
+  const Eigen::VectorXd a = (Eigen::VectorXd(5) << 1, 1, 0.5, 0.7, 0.85).finished();
+  Result<AgreementKeySuggestion> s =
+      SuggestKeyByAgreement(a, Coords(), {0, 1}, Options(AgreementKeyRule::kGap));
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_NEAR(s->score[2], 0.1, 1e-12);
+  EXPECT_NEAR(s->score[3], 0.12, 1e-12);
+  EXPECT_NEAR(s->score[4], 0.09, 1e-12);
+  EXPECT_EQ(s->frame, 3);
+}
+
+// With the phase estimator δ is the cyclic phase distance: a clean gait of
+// period 12 over 36 frames, keys at phases 0, 1/4, 1/2 (frames 0, 3, 6) and a
+// uniform doubt 0.2: the frames at phase 3/4 are 1/4 cycle from every
+// neighbouring key (score 0.05), any other non-key frame at most 1/6 (0.0333);
+// ties go to the smaller frame, 9.
+TEST(AgreementNextKey, GapUsesTheGaitPhaseWithThePhaseEstimator) {
+  const int n = 36;
+  Eigen::MatrixXd x(n, 4);
+  for (int f = 0; f < n; ++f) {
+    const double t = 2 * M_PI * f / 12.0;
+    x.row(f) << std::cos(t), std::sin(t), 0.5 * std::cos(2 * t), 0.3 * std::sin(2 * t);
+  }
+  AgreementKeyOptions o;
+  o.rule = AgreementKeyRule::kGap;
+  o.estimator.estimator = WeightEstimator::kPhase;
+  Result<AgreementKeySuggestion> s =
+      SuggestKeyByAgreement(Eigen::VectorXd::Constant(n, 0.8), x, {0, 3, 6}, o);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->used, WeightEstimator::kPhase);
+  EXPECT_EQ(s->frame, 9);
+  EXPECT_NEAR(s->score[9], 0.2 * 0.25, 1e-3);  // the period is refined, not given
+  EXPECT_NEAR(s->score[21], 0.2 * 0.25, 1e-3);
+  EXPECT_NEAR(s->score[10], 0.2 / 6, 1e-3);
+  EXPECT_NEAR(s->score[1], 0.2 / 12, 1e-3);
+}
+
 TEST(AgreementNextKey, RefusesBadInput) {
   const AgreementKeyOptions o = Options(AgreementKeyRule::kReach);
   Result<AgreementKeySuggestion> s = SuggestKeyByAgreement(kAgreement, Coords(), {0, 5}, o);

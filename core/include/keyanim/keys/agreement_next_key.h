@@ -8,7 +8,7 @@
 // Rules:
 //  * kLowest: argmax_c d_c over the non-key frames: the frame the prediction
 //    explains worst.
-//  * kReach (the default): argmax_c Σ_f d_f · clamp(W⁺_{f,c}, 0, 1), W⁺ the
+//  * kReach: argmax_c Σ_f d_f · clamp(W⁺_{f,c}, 0, 1), W⁺ the
 //    estimator's weights with c added to the keys (column c: how much of the
 //    new key's pose enters frame f's prediction). A new key can only correct
 //    a frame through its weight there, so this is the doubt the key can reach.
@@ -18,6 +18,12 @@
 //    cycles). W⁺ needs only the images (no pose at c), so the look-ahead is
 //    affordable: n weight fits (the phase estimator estimates the gait phase
 //    once).
+//  * kGap (the default): argmax_c d_c · δ_c, δ_c the distance from c to the nearest key in
+//    the gait's phase (cyclic, in cycles, [0, 1/2]; the phase estimator's
+//    phase), or in time (|c − k| / n) for the other estimators. The
+//    interpolation's error grows away from its knots, while near a key the
+//    pose is nearly the key's, so a low agreement there is more likely the
+//    proxies' or the segmentation's fault than the pose's.
 // Ties go to the smaller frame. Deterministic.
 #pragma once
 
@@ -29,12 +35,13 @@
 
 namespace keyanim {
 
-enum class AgreementKeyRule { kLowest, kReach };
-const char* AgreementKeyRuleName(AgreementKeyRule r);  // "lowest", "reach"
+enum class AgreementKeyRule { kLowest, kReach, kGap };
+const char* AgreementKeyRuleName(AgreementKeyRule r);  // "lowest", "reach", "gap"
 
 struct AgreementKeyOptions {
-  AgreementKeyRule rule = AgreementKeyRule::kReach;
-  WeightEstimatorOptions estimator;  // for kReach: the estimator that predicts with the keys
+  AgreementKeyRule rule = AgreementKeyRule::kGap;  // the best on the tuning clips (docs/weights.md)
+  WeightEstimatorOptions
+      estimator;  // for kReach and kGap: the estimator that predicts with the keys
   // The agreement of a frame whose pose is right: doubt_f = clamp(reference −
   // agreement_f, 0, 1). 1 for agreements with the key residuals (a key frame
   // agrees exactly); without them, the mean key IoU (ViewFit::key_iou): the
@@ -49,13 +56,13 @@ struct AgreementKeySuggestion {
   // n: the rule's score per candidate (larger is better); −inf at the keys
   // and for a candidate the estimator refuses.
   Eigen::VectorXd score;
-  WeightEstimator used = WeightEstimator::kPhase;  // kReach, after a phase fallback: kAffine
+  WeightEstimator used = WeightEstimator::kPhase;  // kReach / kGap, after a phase fallback: kAffine
 };
 
 // `agreement` n (one per frame, finite), `keys` K >= 1 distinct frames of
 // [0, n); `coords` the n x p PCA projections the estimator reads (kReach
-// only; kLowest ignores them and may pass an empty matrix). Errors:
-// InvalidArgument on sizes; EstimateWeights' for the keys (kReach);
+// and kGap; kLowest ignores them and may pass an empty matrix). Errors:
+// InvalidArgument on sizes; EstimateWeights' for the keys (kReach, kGap);
 // FailedPrecondition when no frame is left or every candidate fails.
 Result<AgreementKeySuggestion> SuggestKeyByAgreement(const Eigen::VectorXd& agreement,
                                                      const Eigen::MatrixXd& coords,
