@@ -16,7 +16,8 @@ endforeach()
 # The key-weight estimators' ablation (docs/weights.md): a plain program printing a
 # Markdown table, not a Google Benchmark.
 add_executable(weights_ablation ${CMAKE_CURRENT_SOURCE_DIR}/weights_ablation.cc
-                                ${CMAKE_CURRENT_SOURCE_DIR}/ablation_support.cc)
+                                ${CMAKE_CURRENT_SOURCE_DIR}/ablation_support.cc
+                                ${CMAKE_CURRENT_SOURCE_DIR}/suggest_rows.cc)
 target_link_libraries(weights_ablation PRIVATE keyanim_exporter keyanim_core fmt::fmt
                       ${OpenCV_LIBS} keyanim_warnings)
 target_compile_definitions(weights_ablation PRIVATE KEYANIM_TEST_DATA_DIR="${KEYANIM_DATA_DIR}")

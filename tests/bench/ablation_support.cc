@@ -9,9 +9,10 @@
 #include <fstream>
 
 #include "keyanim/anim/evaluate.h"
+#include "keyanim/anim/ground_truth.h"
 #include "keyanim/anim/key_poses.h"
-#include "keyanim/keys/agreement_next_key.h"
-#include "keyanim/keys/next_key.h"
+#include "keyanim/exporter/rig_import.h"
+#include "keyanim/keys/condition.h"
 #include "keyanim/keys/phase_keys.h"
 #include "keyanim/keys/select_keys.h"
 #include "keyanim/model/analysis_model.h"
@@ -19,7 +20,6 @@
 #include "keyanim/video/image.h"
 #include "keyanim/video/silhouettes.h"
 #include "keyanim/weights/render_compare.h"
-#include "keyanim/weights/rendered_agreement.h"
 #include "keyanim/weights/span_floor.h"
 #include "keyanim/weights/weight_estimator.h"
 
@@ -44,6 +44,49 @@ bool LoadMatrix(const std::string& path, Eigen::MatrixXd* m) {
 }
 
 namespace fs = std::filesystem;
+
+Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& poses,
+                         const Eigen::MatrixXd& w) {
+  PredictOptions po;
+  po.blend = BlendSpace::kQuaternion;
+  po.rig_size = rig.Size();
+  KEYANIM_ASSIGN_OR_RETURN(Prediction p,
+                           PredictFromWeights(rig.skeleton, rig.PelvisJoint(), poses, w, po));
+  KEYANIM_ASSIGN_OR_RETURN(EvaluationReport r, EvaluateAnimation(rig.skeleton, p.clip, truth));
+  return r.mean_joint_error_deg;
+}
+
+Result<ClipTruth> LoadTruth(const std::filesystem::path& clip_dir, int* n) {
+  KEYANIM_ASSIGN_OR_RETURN(FrameMap map, ReadFrameMap((clip_dir / "clip.json").string()));
+  const std::string animal = std::filesystem::path(map.source_glb).stem().string();
+  const std::filesystem::path rigs = clip_dir.parent_path().parent_path() / "rigs" / animal;
+  ClipTruth d;
+  KEYANIM_ASSIGN_OR_RETURN(d.rig, ImportRig((rigs / map.source_glb).string()));
+  const std::string gt = (rigs / (map.animation + ".gt.csv")).string();
+  KEYANIM_ASSIGN_OR_RETURN(NamedClip named, ReadGroundTruthCsv(gt));
+  KEYANIM_ASSIGN_OR_RETURN(Clip all, MatchClipToSkeleton(named, d.rig.skeleton, animal));
+  *n = map.num_frames();
+  KEYANIM_ASSIGN_OR_RETURN(d.truth, ResampleByFrameMap(all, &map, *n, gt));
+  return d;
+}
+
+Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
+                                       const std::filesystem::path& cache) {
+  const std::string cached = (cache / fmt::format("{}.keys{}.bin", tag, nc)).string();
+  Eigen::MatrixXd m;
+  if (LoadMatrix(cached, &m)) {
+    std::vector<int> k;
+    for (int i = 0; i < m.cols(); ++i) k.push_back(static_cast<int>(m(0, i)));
+    return k;
+  }
+  ConditionSearchOptions o;
+  o.model.variant = KeyModelVariant::kAffine;
+  KEYANIM_ASSIGN_OR_RETURN(ConditionSearchResult r, SelectKeysByCondition(p, nc, o));
+  m.resize(1, nc);
+  for (int i = 0; i < nc; ++i) m(0, i) = r.keys[i];
+  SaveMatrix(cached, m);
+  return r.keys;
+}
 
 // As keyanim study: exact masks through background subtraction against black,
 // or keyanim's own segmentation of clip.mp4. Caches the crops (n x W*H).
@@ -98,17 +141,6 @@ Result<Eigen::MatrixXd> Crops(const fs::path& clip_dir, const std::string& sourc
 }
 
 namespace {
-
-Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& poses,
-                         const Eigen::MatrixXd& w) {
-  PredictOptions po;
-  po.blend = BlendSpace::kQuaternion;
-  po.rig_size = rig.Size();
-  KEYANIM_ASSIGN_OR_RETURN(Prediction p,
-                           PredictFromWeights(rig.skeleton, rig.PelvisJoint(), poses, w, po));
-  KEYANIM_ASSIGN_OR_RETURN(EvaluationReport r, EvaluateAnimation(rig.skeleton, p.clip, truth));
-  return r.mean_joint_error_deg;
-}
 
 // The truth's own frames drawn by the generator with the view fitted on the
 // real crops at the keys: observations the generator explains exactly.
@@ -195,93 +227,6 @@ void RenderRows(const std::string& clip, const std::string& source, const Rig& r
         std::printf("| %s | %s | %d | %s | not measured (%s) | | | | | | | |\n", clip.c_str(),
                     source.c_str(), nc, ProxyGeometryName(g), s.message().c_str());
     }
-}
-
-namespace {
-
-// Phase-estimator error with `keys` (the truth's poses at them); 1e9 on failure.
-double PhaseKeyError(const Rig& rig, const Clip& truth, const Eigen::MatrixXd& p,
-                     const std::vector<int>& keys) {
-  Result<KeyPoses> poses = KeyPosesFromClip(truth, keys, nullptr, "truth");
-  WeightEstimatorOptions wo;
-  wo.estimator = WeightEstimator::kPhase;
-  Result<WeightEstimate> w = EstimateWeights(p, keys, wo);
-  if (!poses.ok() || !w.ok()) return 1e9;
-  Result<double> e = MeanError(rig, truth, *poses, w->weights);
-  return e.ok() ? *e : 1e9;
-}
-
-Status AgreementSuggestRowOrError(const std::string& clip, const std::string& source,
-                                  const std::string& base, const Rig& rig, const Clip& truth,
-                                  const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
-                                  const std::vector<int>& k4, const std::vector<int>& k5) {
-  KEYANIM_ASSIGN_OR_RETURN(RigPieces pieces, BuildRigPieces(rig));
-  KEYANIM_ASSIGN_OR_RETURN(KeyPoses poses, KeyPosesFromClip(truth, k4, nullptr, clip));
-  WeightEstimatorOptions wo;
-  wo.estimator = WeightEstimator::kPhase;
-  KEYANIM_ASSIGN_OR_RETURN(WeightEstimate w4, EstimateWeights(p, k4, wo));
-  RenderCompareOptions ro;
-  ro.rig_size = rig.Size();
-  const auto t0 = std::chrono::steady_clock::now();
-  KEYANIM_ASSIGN_OR_RETURN(RenderedAgreement with_res,
-                           ComputeRenderedAgreement(rig.skeleton, rig.PelvisJoint(), pieces, poses,
-                                                    observed, w4.weights, ro));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ro.key_residuals = false;
-  KEYANIM_ASSIGN_OR_RETURN(RenderedAgreement raw,
-                           ComputeRenderedAgreement(rig.skeleton, rig.PelvisJoint(), pieces, poses,
-                                                    observed, w4.weights, ro));
-  NextKeyOptions no;
-  no.estimator = wo;
-  KEYANIM_ASSIGN_OR_RETURN(NextKeySuggestion today, SuggestNextKey(p, k4, no));
-  std::vector<int> frames = {today.frame};
-  for (const RenderedAgreement* a : {&with_res, &raw})
-    for (AgreementKeyRule rule :
-         {AgreementKeyRule::kLowest, AgreementKeyRule::kReach, AgreementKeyRule::kGap}) {
-      AgreementKeyOptions ao;
-      ao.rule = rule;
-      ao.estimator = wo;
-      if (a == &raw) ao.reference = raw.view.key_iou;
-      KEYANIM_ASSIGN_OR_RETURN(AgreementKeySuggestion s,
-                               SuggestKeyByAgreement(a->agreement, p, k4, ao));
-      frames.push_back(s.frame);
-    }
-  const double e5 = PhaseKeyError(rig, truth, p, k5);
-  std::vector<int> ks = k4;
-  ks.push_back(0);
-  std::string cells;
-  for (int c : frames) {
-    ks.back() = c;
-    const double e = PhaseKeyError(rig, truth, p, ks);
-    cells += fmt::format(" {} | {:.2f}{} |", c, e, e < e5 ? " ✓" : "");
-  }
-  double oracle = 1e9;
-  int oracle_frame = -1;
-  for (int c = 0; c < p.rows(); ++c) {
-    if (std::find(k4.begin(), k4.end(), c) != k4.end()) continue;
-    ks.back() = c;
-    const double e = PhaseKeyError(rig, truth, p, ks);
-    if (e < oracle) oracle = e, oracle_frame = c;
-  }
-  std::printf("| %s | %s | %s %s | %.2f |%s %.2f | %d | %.2f | %.3f (%.3f) | %.2f s |\n",
-              clip.c_str(), source.c_str(), base.c_str(), FormatKeys(k4).c_str(),
-              PhaseKeyError(rig, truth, p, k4), cells.c_str(), e5, oracle_frame, oracle,
-              with_res.agreement.mean(), raw.agreement.mean(), seconds);
-  std::fflush(stdout);
-  return Status::Ok();
-}
-
-}  // namespace
-
-void AgreementSuggestRow(const std::string& clip, const std::string& source,
-                         const std::string& base, const Rig& rig, const Clip& truth,
-                         const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
-                         const std::vector<int>& k4, const std::vector<int>& k5) {
-  const Status s = AgreementSuggestRowOrError(clip, source, base, rig, truth, p, observed, k4, k5);
-  if (!s.ok())
-    std::printf("| %s | %s | %s | not measured (%s) |\n", clip.c_str(), source.c_str(),
-                base.c_str(), s.message().c_str());
 }
 
 }  // namespace keyanim

@@ -8,10 +8,28 @@
 #include <vector>
 
 #include "keyanim/anim/clip.h"
+#include "keyanim/anim/key_poses.h"
 #include "keyanim/rig/rig.h"
 #include "keyanim/weights/render_compare.h"
 
 namespace keyanim {
+
+// A clip's rig and its ground truth resampled to the video's frames (n set
+// to the frame count), from clip.json and ../rigs/<animal>/.
+struct ClipTruth {
+  Rig rig;
+  Clip truth;
+};
+Result<ClipTruth> LoadTruth(const std::filesystem::path& clip_dir, int* n);
+
+// The condition criterion's nc keys (affine key model) of the n x c
+// projections `p`, cached in `cache` as <tag>.keys<nc>.bin.
+Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
+                                       const std::filesystem::path& cache);
+
+// Mean joint error (degrees, quaternion blend) of the key poses blended with `w` (n x K).
+Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& poses,
+                         const Eigen::MatrixXd& w);
 
 // Raw int64 rows, int64 cols, then column-major doubles. LoadMatrix refuses
 // sizes outside 1..100000.
@@ -43,17 +61,5 @@ void RenderRows(const std::string& clip, const std::string& source, const Rig& r
                 const CropGrid& grid, const std::vector<int>& key_counts,
                 const std::vector<ProxyGeometry>& geometries, RenderCompareOptions options,
                 bool self_rendered = false);
-
-// The next key from the rendered agreement (keys/agreement_next_key.h,
-// weights/rendered_agreement.h) against today's silhouette-residual
-// suggestion (keys/next_key.h) and the condition criterion's 5 keys `k5`,
-// after the 4 keys `k4` (labelled `base`), phase weights, the truth's poses at
-// the keys. Prints one Markdown row: each suggestion's 5th key and the
-// phase estimator's error with it, the oracle's 5th, the agreement's mean
-// and the seconds the agreements took.
-void AgreementSuggestRow(const std::string& clip, const std::string& source,
-                         const std::string& base, const Rig& rig, const Clip& truth,
-                         const Eigen::MatrixXd& p, const Eigen::MatrixXd& observed,
-                         const std::vector<int>& k4, const std::vector<int>& k5);
 
 }  // namespace keyanim

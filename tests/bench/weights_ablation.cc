@@ -22,7 +22,7 @@
 //
 // Usage: weights_ablation [--clips a,b] [--sources exact,own] [--keys 4,8]
 //                         [--cache DIR]   (projections and keys are cached there)
-//                         [--suggest 1|agreement|agreement-phase]
+//                         [--suggest 1|agreement|agreement-phase|agreement-render]
 //                         [--render 1 [--render-prior W] [--render-smooth W]
 //                          [--proxies pieces,ellipsoids] [--render-pairs all|active]
 //                          [--render-self 1]]  (observations drawn by the generator)
@@ -52,6 +52,7 @@
 #include "keyanim/weights/leg_swaps.h"
 #include "keyanim/weights/span_floor.h"
 #include "keyanim/weights/weight_estimator.h"
+#include "suggest_rows.h"
 
 namespace fs = std::filesystem;
 using namespace keyanim;
@@ -64,43 +65,6 @@ std::vector<std::string> Split(const std::string& s) {
   for (std::string t; std::getline(in, t, ',');)
     if (!t.empty()) out.push_back(t);
   return out;
-}
-
-struct ClipTruth {
-  Rig rig;
-  Clip truth;
-};
-
-Result<ClipTruth> LoadTruth(const fs::path& clip_dir, int* n) {
-  KEYANIM_ASSIGN_OR_RETURN(FrameMap map, ReadFrameMap((clip_dir / "clip.json").string()));
-  const std::string animal = fs::path(map.source_glb).stem().string();
-  const fs::path rigs = clip_dir.parent_path().parent_path() / "rigs" / animal;
-  ClipTruth d;
-  KEYANIM_ASSIGN_OR_RETURN(d.rig, ImportRig((rigs / map.source_glb).string()));
-  const std::string gt = (rigs / (map.animation + ".gt.csv")).string();
-  KEYANIM_ASSIGN_OR_RETURN(NamedClip named, ReadGroundTruthCsv(gt));
-  KEYANIM_ASSIGN_OR_RETURN(Clip all, MatchClipToSkeleton(named, d.rig.skeleton, animal));
-  *n = map.num_frames();
-  KEYANIM_ASSIGN_OR_RETURN(d.truth, ResampleByFrameMap(all, &map, *n, gt));
-  return d;
-}
-
-Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
-                                       const fs::path& cache) {
-  const std::string cached = (cache / fmt::format("{}.keys{}.bin", tag, nc)).string();
-  Eigen::MatrixXd m;
-  if (LoadMatrix(cached, &m)) {
-    std::vector<int> k;
-    for (int i = 0; i < m.cols(); ++i) k.push_back(static_cast<int>(m(0, i)));
-    return k;
-  }
-  ConditionSearchOptions o;
-  o.model.variant = KeyModelVariant::kAffine;
-  KEYANIM_ASSIGN_OR_RETURN(ConditionSearchResult r, SelectKeysByCondition(p, nc, o));
-  m.resize(1, nc);
-  for (int i = 0; i < nc; ++i) m(0, i) = r.keys[i];
-  SaveMatrix(cached, m);
-  return r.keys;
 }
 
 struct Config {
@@ -430,17 +394,13 @@ int RenderTable(std::map<std::string, std::string>& args, const std::vector<std:
   return 0;
 }
 
-// --suggest agreement|agreement-phase: the rendered agreement's next key
-// after the 4 condition (or phase-criterion) keys (ablation_support.h).
+// --suggest agreement|agreement-phase|agreement-render: the rendered
+// agreement's next key after the 4 condition (or phase-criterion) keys, with
+// the phase (or render) estimator (ablation_support.h).
 int AgreementTable(const std::string& mode, const std::vector<std::string>& clips,
                    const std::vector<std::string>& sources, const fs::path& data,
                    const fs::path& cache) {
-  std::printf(
-      "| clip | source | 4 keys | error | residual 5th | error | lowest 5th | error | reach 5th | "
-      "error | gap 5th | error | without key residuals: lowest 5th | error | reach 5th | error | "
-      "gap 5th | error | 5 condition keys: error | oracle 5th | error | agreement (without) | "
-      "time |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-      "---|---|---|\n");
+  PrintSuggestHeader(mode);
   ForEachClipSource(clips, sources, data, cache, /*report=*/true,
                     [&](const std::string& clip, const std::string& source, const ClipTruth& d,
                         const Eigen::MatrixXd& p) {
@@ -455,7 +415,10 @@ int AgreementTable(const std::string& mode, const std::vector<std::string>& clip
                         if (!pk.ok()) return;
                         *k4 = pk->keys, base = "phase";
                       }
-                      AgreementSuggestRow(clip, source, base, d.rig, d.truth, p, *x, *k4, *k5);
+                      if (mode == "agreement-render")
+                        RenderSuggestRow(clip, source, d.rig, d.truth, p, *x, *k4, *k5);
+                      else
+                        AgreementSuggestRow(clip, source, base, d.rig, d.truth, p, *x, *k4, *k5);
                     });
   return 0;
 }
