@@ -2,14 +2,14 @@
 // the frame where one more key would help most, judged by how well each
 // frame's predicted pose, rendered, matches its silhouette (docs/weights.md
 // "The next key"). The per-frame doubt is d_f = reference − agreement_f
-// (clamped to [0, 1], reference = options.reference): the part of the frame's silhouette the blend
-// of the current key poses does not explain.
+// (clamped to [0, 1], reference = options.reference): the part of the
+// frame's silhouette the blend of the current key poses does not explain.
 //
 // Rules:
 //  * kLowest: argmax_c d_c over the non-key frames: the frame the prediction
 //    explains worst.
-//  * kReach: argmax_c Σ_f d_f · clamp(W⁺_{f,c}, 0, 1), W⁺ the
-//    estimator's weights with c added to the keys (column c: how much of the
+//  * kReach: argmax_c Σ_f d_f · clamp(W⁺_{f,c}, 0, 1), W⁺ the estimator's
+//    weights with c added to the keys (column c: how much of the
 //    new key's pose enters frame f's prediction). A new key can only correct
 //    a frame through its weight there, so this is the doubt the key can reach.
 //    It is gap-aware without a tuned width: a candidate beside an existing key
@@ -17,9 +17,11 @@
 //    reaches that gap in every cycle (the phase estimator's weights span the
 //    cycles). W⁺ needs only the images (no pose at c), so the look-ahead is
 //    affordable: n weight fits (the phase estimator estimates the gait phase
-//    once).
-//  * kGap (the default): argmax_c d_c · δ_c, δ_c the distance from c to the nearest key in
-//    the gait's phase (cyclic, in cycles, [0, 1/2]; the phase estimator's
+//    once). Measured, it is the worst of the three (docs/weights.md): the
+//    doubt's floor (the proxies' mismatch on every frame) makes the sum count
+//    the frames a candidate reaches rather than where the doubt is.
+//  * kGap (the default): argmax_c d_c · δ_c, δ_c the distance from c to the
+//    nearest key in the gait's phase (cyclic, in cycles, [0, 1/2]; the phase estimator's
 //    phase), or in time (|c − k| / n) for the other estimators. The
 //    interpolation's error grows away from its knots, while near a key the
 //    pose is nearly the key's, so a low agreement there is more likely the
@@ -39,7 +41,8 @@ enum class AgreementKeyRule { kLowest, kReach, kGap };
 const char* AgreementKeyRuleName(AgreementKeyRule r);  // "lowest", "reach", "gap"
 
 struct AgreementKeyOptions {
-  AgreementKeyRule rule = AgreementKeyRule::kGap;  // the best on the tuning clips (docs/weights.md)
+  // kGap: the best on the tuning clips (docs/weights.md).
+  AgreementKeyRule rule = AgreementKeyRule::kGap;
   WeightEstimatorOptions
       estimator;  // for kReach and kGap: the estimator that predicts with the keys
   // The agreement of a frame whose pose is right: doubt_f = clamp(reference −
