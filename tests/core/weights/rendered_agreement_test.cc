@@ -88,6 +88,14 @@ TEST(RenderedAgreement, KeysAgreeAsTheViewFitSaysAndTheFarPoseLeast) {
                             AgreementKeyOptions{AgreementKeyRule::kLowest, {}, 1.0});
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_EQ(s->frame, 3);
+  // The gap rule agrees: frame 3 is also the farther from the keys (2 / 4
+  // of the clip against 1 / 4; the affine model, no gait phase).
+  AgreementKeyOptions gap;
+  gap.estimator.estimator = WeightEstimator::kAffine;
+  s = SuggestKeyByAgreement(a->agreement, Eigen::Vector4d(0, 1, 0.5, 0.5), c.keys.key_frames, gap);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->frame, 3);
+  EXPECT_NEAR(s->score[3], 0.5 * (1 - a->agreement[3]), 1e-12);
 }
 
 TEST(RenderedAgreement, KeyResidualsMakeTheKeysAgreeExactly) {
