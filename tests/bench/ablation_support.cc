@@ -1,12 +1,18 @@
 #include "ablation_support.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
 #include "keyanim/anim/evaluate.h"
+#include "keyanim/anim/ground_truth.h"
 #include "keyanim/anim/key_poses.h"
+#include "keyanim/exporter/rig_import.h"
+#include "keyanim/keys/condition.h"
 #include "keyanim/keys/phase_keys.h"
 #include "keyanim/keys/select_keys.h"
 #include "keyanim/model/analysis_model.h"
@@ -38,6 +44,49 @@ bool LoadMatrix(const std::string& path, Eigen::MatrixXd* m) {
 }
 
 namespace fs = std::filesystem;
+
+Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& poses,
+                         const Eigen::MatrixXd& w) {
+  PredictOptions po;
+  po.blend = BlendSpace::kQuaternion;
+  po.rig_size = rig.Size();
+  KEYANIM_ASSIGN_OR_RETURN(Prediction p,
+                           PredictFromWeights(rig.skeleton, rig.PelvisJoint(), poses, w, po));
+  KEYANIM_ASSIGN_OR_RETURN(EvaluationReport r, EvaluateAnimation(rig.skeleton, p.clip, truth));
+  return r.mean_joint_error_deg;
+}
+
+Result<ClipTruth> LoadTruth(const std::filesystem::path& clip_dir, int* n) {
+  KEYANIM_ASSIGN_OR_RETURN(FrameMap map, ReadFrameMap((clip_dir / "clip.json").string()));
+  const std::string animal = std::filesystem::path(map.source_glb).stem().string();
+  const std::filesystem::path rigs = clip_dir.parent_path().parent_path() / "rigs" / animal;
+  ClipTruth d;
+  KEYANIM_ASSIGN_OR_RETURN(d.rig, ImportRig((rigs / map.source_glb).string()));
+  const std::string gt = (rigs / (map.animation + ".gt.csv")).string();
+  KEYANIM_ASSIGN_OR_RETURN(NamedClip named, ReadGroundTruthCsv(gt));
+  KEYANIM_ASSIGN_OR_RETURN(Clip all, MatchClipToSkeleton(named, d.rig.skeleton, animal));
+  *n = map.num_frames();
+  KEYANIM_ASSIGN_OR_RETURN(d.truth, ResampleByFrameMap(all, &map, *n, gt));
+  return d;
+}
+
+Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
+                                       const std::filesystem::path& cache) {
+  const std::string cached = (cache / fmt::format("{}.keys{}.bin", tag, nc)).string();
+  Eigen::MatrixXd m;
+  if (LoadMatrix(cached, &m)) {
+    std::vector<int> k;
+    for (int i = 0; i < m.cols(); ++i) k.push_back(static_cast<int>(m(0, i)));
+    return k;
+  }
+  ConditionSearchOptions o;
+  o.model.variant = KeyModelVariant::kAffine;
+  KEYANIM_ASSIGN_OR_RETURN(ConditionSearchResult r, SelectKeysByCondition(p, nc, o));
+  m.resize(1, nc);
+  for (int i = 0; i < nc; ++i) m(0, i) = r.keys[i];
+  SaveMatrix(cached, m);
+  return r.keys;
+}
 
 // As keyanim study: exact masks through background subtraction against black,
 // or keyanim's own segmentation of clip.mp4. Caches the crops (n x W*H).
@@ -92,17 +141,6 @@ Result<Eigen::MatrixXd> Crops(const fs::path& clip_dir, const std::string& sourc
 }
 
 namespace {
-
-Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& poses,
-                         const Eigen::MatrixXd& w) {
-  PredictOptions po;
-  po.blend = BlendSpace::kQuaternion;
-  po.rig_size = rig.Size();
-  KEYANIM_ASSIGN_OR_RETURN(Prediction p,
-                           PredictFromWeights(rig.skeleton, rig.PelvisJoint(), poses, w, po));
-  KEYANIM_ASSIGN_OR_RETURN(EvaluationReport r, EvaluateAnimation(rig.skeleton, p.clip, truth));
-  return r.mean_joint_error_deg;
-}
 
 // The truth's own frames drawn by the generator with the view fitted on the
 // real crops at the keys: observations the generator explains exactly.

@@ -8,10 +8,28 @@
 #include <vector>
 
 #include "keyanim/anim/clip.h"
+#include "keyanim/anim/key_poses.h"
 #include "keyanim/rig/rig.h"
 #include "keyanim/weights/render_compare.h"
 
 namespace keyanim {
+
+// A clip's rig and its ground truth resampled to the video's frames (n set
+// to the frame count), from clip.json and ../rigs/<animal>/.
+struct ClipTruth {
+  Rig rig;
+  Clip truth;
+};
+Result<ClipTruth> LoadTruth(const std::filesystem::path& clip_dir, int* n);
+
+// The condition criterion's nc keys (affine key model) of the n x c
+// projections `p`, cached in `cache` as <tag>.keys<nc>.bin.
+Result<std::vector<int>> ConditionKeys(const Eigen::MatrixXd& p, int nc, const std::string& tag,
+                                       const std::filesystem::path& cache);
+
+// Mean joint error (degrees, quaternion blend) of the key poses blended with `w` (n x K).
+Result<double> MeanError(const Rig& rig, const Clip& truth, const KeyPoses& poses,
+                         const Eigen::MatrixXd& w);
 
 // Raw int64 rows, int64 cols, then column-major doubles. LoadMatrix refuses
 // sizes outside 1..100000.
