@@ -7,7 +7,9 @@ KEYANIM_JOB_COMMAND(Keys, "keys", app::RunKeys, app::KeysOptions,
                     "Choose the key frames (0-based) of an analysis model")
     .Arg("model", &O::model, "Model file (keyanim analyze)")
     .Flag("count", &O::count, "Number of keys", kShowDefault, "n")
-    .Flag("criterion", &O::criterion, "condition | spline | cluster | optimal | phase",
+    .Flag("criterion", &O::criterion,
+          "phase (even over the gait cycle; condition without one) | condition | spline | cluster "
+          "| optimal",
           kShowDefault)
     .Flag("variant", &O::variant, "Key model: linear (the study) | affine", kShowDefault)
     .Flag("trajectories", &O::trajectories, "raw | filtered (Fourier)", kShowDefault)

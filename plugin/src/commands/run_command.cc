@@ -16,7 +16,8 @@ KEYANIM_JOB_COMMAND(Run, "run", app::RunRun, app::RunOptions,
     .Flag("out", &O::out_dir, "Output folder", kRequired)
     .Flag("count", &O::num_keys, "Number of keys", kShowDefault)
     .Flag("criterion", &O::criterion,
-          "Keys: condition (least cond of the key model) | phase (even over the gait cycle)",
+          "Keys: phase (even over the gait cycle; condition without one) | condition (least "
+          "cond of the key model)",
           kShowDefault)
     .Then(KeyModelFlags(&O::fit))
     .Flag("method", &O::method,

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "keyanim/app/key_model_fit.h"
+#include "keyanim/app/key_selection.h"
 #include "keyanim/app/model_input.h"
 #include "keyanim/keys/select_keys.h"
 #include "keyanim/model/pose_matrix.h"
@@ -77,8 +78,9 @@ class AnalyzeCommand : public NodeMemberCommand<std::optional<AnalysisModel>> {
   }
 };
 
+// `note`: why phase fell back to the condition criterion, else empty.
 Result<std::vector<int>> ChooseKeys(const std::string& criterion, const Eigen::MatrixXd& p,
-                                    int count, const std::string& reference) {
+                                    int count, const std::string& reference, std::string* note) {
   KeyModelOptions km;
   km.variant = app::kDefaultVariant;
   KEYANIM_ASSIGN_OR_RETURN(KeyCriterion c, ParseKeyCriterion(criterion));
@@ -90,7 +92,7 @@ Result<std::vector<int>> ChooseKeys(const std::string& criterion, const Eigen::M
       return InvalidArgument(
           fmt::format("{}: {} pose rows, the clip has {} frames", reference, ref.rows(), p.rows()));
   }
-  return SelectKeys(p, count, c, ref, km);
+  return SelectKeys(p, count, c, ref, km, note);
 }
 
 std::string JoinKeys(const std::vector<int>& keys) {
@@ -107,9 +109,9 @@ class SelectKeysCommand : public NodeMemberCommand<std::vector<int>> {
 
   static Syntax MakeSyntax() {
     Syntax s;
-    FlagSpec criterion =
-        MakeFlag("cr", "criterion", ArgType::kString, "how the keys are chosen", "condition",
-                 {"condition", "spline", "cluster", "optimal", "phase"});
+    FlagSpec criterion = MakeFlag("cr", "criterion", ArgType::kString, "how the keys are chosen",
+                                  KeyCriterionName(app::kDefaultKeyCriterion),
+                                  {"phase", "condition", "spline", "cluster", "optimal"});
     s.SetDescription("choose the key frames (0-based video frames) of keyModel1")
         .AddFlag("c", "count", ArgType::kInt, "number of keys", "4")
         .AddFlag(criterion)
@@ -139,9 +141,11 @@ class SelectKeysCommand : public NodeMemberCommand<std::vector<int>> {
       KEYANIM_RETURN_IF_ERROR(ValidateKeys(keys, frames));
     } else {
       if (count < 1) return InvalidArgument(fmt::format("-count {}: needs at least 1 key", count));
+      std::string note;
       Result<std::vector<int>> chosen =
-          ChooseKeys(args.GetString("criterion"), p, count, args.GetString("reference"));
+          ChooseKeys(args.GetString("criterion"), p, count, args.GetString("reference"), &note);
       if (!chosen.ok()) return chosen.status();
+      if (!note.empty()) host.Message(MessageLevel::kInfo, "kaSelectKeys: note: " + note);
       keys = *chosen;
     }
     SetResult(JoinKeys(keys));

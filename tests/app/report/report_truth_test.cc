@@ -38,7 +38,8 @@ json PageData(const std::string& html_path) {
 
 // keyanim run on the sample, as the README demo does, into DIR.
 Status RunSample(const std::string& dir, BlendSpace blend,
-                 WeightSource estimator = app::kDefaultEstimator) {
+                 WeightSource estimator = app::kDefaultEstimator,
+                 KeyCriterion criterion = app::kDefaultKeyCriterion) {
   const std::string assets = testing::AssetsDir();
   RunOptions o;
   o.video = assets + kClip + "/clip.mp4";
@@ -48,6 +49,7 @@ Status RunSample(const std::string& dir, BlendSpace blend,
   o.out_dir = dir;
   o.fit.blend = blend;
   o.fit.estimator = estimator;
+  o.criterion = criterion;
   return RunRun(o).status();
 }
 
@@ -119,13 +121,13 @@ TEST_F(ReportTruth, ErrorAgainstKeyCountRelations) {
     EXPECT_EQ(crit["keys"][n - 1].get<std::vector<int>>(), all) << name;
   }
   EXPECT_LT(Num(e["mean_all"][n - 1]), 1e-6);
-  // The condition criterion at 4 keys is the run's choice.
+  // The figure's condition keys at 4 are the page's; the run's own keys (the
+  // phase criterion by default) are the page's keys.
   Result<std::string> keys_text = ReadFile(*dir_ + "/keys.json");
   ASSERT_TRUE(keys_text.ok());
   const std::vector<int> run_keys = json::parse(*keys_text)["keys"];
   ASSERT_EQ(run_keys.size(), 4u);
-  EXPECT_EQ(by["condition"]["keys"][3].get<std::vector<int>>(), run_keys);
-  EXPECT_EQ(data_["condition_keys"].get<std::vector<int>>(), run_keys);
+  EXPECT_EQ(by["condition"]["keys"][3], data_["condition_keys"]);
   EXPECT_EQ(data_["keys"].get<std::vector<int>>(), run_keys);
 }
 
@@ -171,13 +173,14 @@ TEST_F(ReportTruth, JointErrorsAreTheEvaluateCommands) {
   EXPECT_GT(je["mean_joint_error_deg"].get<double>(), 0.1);  // a prediction, not the truth
 }
 
-// Fig. 4.14 blends Euler angles with the key model's weights. A run that uses
-// both too predicts the same poses at the same keys; exported to glb (float rotations), read
-// back and evaluated, its study |Euler| error is fig. 4.14's condition error
-// at the run's 4 keys: two separate computations of one number.
+// Fig. 4.14 blends Euler angles with the key model's weights at the condition
+// criterion's keys. A run that uses all three predicts the same poses; exported to glb (float
+// rotations), read back and evaluated, its study |Euler| error is fig. 4.14's condition error at
+// the run's 4 keys: two separate computations of one number.
 TEST(ReportTruthEuler, KeyCountErrorAtTheRunsKeysIsTheEvaluatedError) {
   const std::string dir = testing::TempDir("run_euler");
-  ASSERT_TRUE(RunSample(dir, BlendSpace::kEuler, WeightSource::kKeyModel).ok());
+  ASSERT_TRUE(
+      RunSample(dir, BlendSpace::kEuler, WeightSource::kKeyModel, KeyCriterion::kCondition).ok());
   const json d = PageData(dir + "/report.html");
   ASSERT_TRUE(d.contains("error_vs_keys") && d.contains("joint_errors"));
   const double fig = d["error_vs_keys"]["criteria"]["condition"]["error"][3].get<double>();

@@ -80,7 +80,7 @@ TEST(RunJob, WithoutPosesTheTemplateIsTheAnswer) {
   EXPECT_EQ(quiet.rfind("wrote " + dir + "/pose_template.glb\nNext: ", 0), 0u) << quiet;
   EXPECT_EQ(quiet.find("report.html"), std::string::npos);
   const std::string all = r->messages.Text(false);
-  EXPECT_NE(all.find("12 frames; keys (condition, affine): "), std::string::npos) << all;
+  EXPECT_NE(all.find("12 frames; keys (phase, affine): "), std::string::npos) << all;
   EXPECT_NE(all.find("wrote " + dir + "/report.html"), std::string::npos) << all;
   for (const char* f : {"keys.json", "model.json", "model.bin", "pose_template.glb", "report.html",
                         "run.json", "silhouettes", "silhouettes.json"})

@@ -108,7 +108,7 @@ TEST_F(FileCommandsTest, SyntaxKeepsTheSubcommandsFlags) {
   ASSERT_NE(criterion, nullptr);
   EXPECT_EQ(criterion->choices,
             (std::vector<std::string>{"condition", "spline", "cluster", "optimal", "phase"}));
-  EXPECT_EQ(criterion->default_value, "condition");
+  EXPECT_EQ(criterion->default_value, "phase");
   EXPECT_EQ(keys.FindFlag("json")->type, ArgType::kBool);
 
   const Syntax exp = registry_.FindCommand("rig export")->syntax();
@@ -231,10 +231,10 @@ TEST_F(FileCommandsModelTest, KeysMatchTheArgvHostAndTheConditionSearch) {
   Result<ConditionSearchResult> truth = SelectKeysByCondition(model->KeyProjections(false), 4, co);
   ASSERT_TRUE(truth.ok()) << truth.status().message();
 
-  Result<std::string> text = Run("keys " + Model() + " -count 4");
+  Result<std::string> text = Run("keys " + Model() + " -count 4 -criterion condition");
   ASSERT_TRUE(text.ok()) << text.status().message();
   EXPECT_EQ(KeysLine(*text), truth->keys) << *text;
-  EXPECT_EQ(RunBinary("keys " + Model() + " --count 4"), *text);
+  EXPECT_EQ(RunBinary("keys " + Model() + " --count 4 --criterion condition"), *text);
 
   for (const char* criterion : {"spline", "cluster"}) {
     Result<std::string> r = Run("keys " + Model() + " -n 3 -criterion " + criterion);
@@ -245,7 +245,7 @@ TEST_F(FileCommandsModelTest, KeysMatchTheArgvHostAndTheConditionSearch) {
         << criterion;
   }
 
-  Result<std::string> json_text = Run("keys " + Model() + " -count 4 -json");
+  Result<std::string> json_text = Run("keys " + Model() + " -count 4 -criterion condition -json");
   ASSERT_TRUE(json_text.ok()) << json_text.status().message();
   const nlohmann::json j = nlohmann::json::parse(*json_text);
   EXPECT_EQ(j["keys"].get<std::vector<int>>(), truth->keys);

@@ -21,6 +21,7 @@
 #include "keyanim/app/analyze.h"
 #include "keyanim/app/evaluate.h"
 #include "keyanim/app/key_model_fit.h"
+#include "keyanim/app/key_selection.h"
 #include "keyanim/app/predict.h"
 #include "keyanim/exporter/rig_import.h"
 #include "keyanim/keys/condition.h"
@@ -165,11 +166,11 @@ TEST(SceneCommands, EndToEndOnTheGallopSampleMatchesTheFileCommandsAndUndoes) {
   ASSERT_TRUE(app::RunAnalyze(ao).ok());
   auto model = LoadAnalysisModel(ao.out);
   ASSERT_TRUE(model.ok()) << model.status().message();
-  ConditionSearchOptions co;
-  co.model.variant = KeyModelVariant::kAffine;
-  auto cond = SelectKeysByCondition(model->KeyProjections(), 4, co);
-  ASSERT_TRUE(cond.ok());
-  EXPECT_EQ(cond->keys, keys) << "kaSelectKeys -c 4 differs from keyanim keys";
+  app::KeysOptions ko;
+  ko.model = ao.out;
+  auto file_keys = app::RunKeys(ko);
+  ASSERT_TRUE(file_keys.ok()) << file_keys.status().message();
+  EXPECT_EQ(file_keys->keys, keys) << "kaSelectKeys -c 4 differs from keyanim keys";
   app::PredictOptions po;
   po.model = ao.out;
   po.keys = keys;

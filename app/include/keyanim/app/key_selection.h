@@ -29,10 +29,18 @@ enum class Trajectories {
 };
 const char* TrajectoriesName(Trajectories trajectories);  // "raw" / "filtered"
 
+// The default key criterion, chosen by docs/weights.md "Phase keys": with the
+// default phase weights, keys spread evenly over the gait cycle give a lower
+// error than the condition criterion's on 6 of 7 clips at 4 keys (mean 6.23 ->
+// 5.48 deg, own segmentation), any key count in milliseconds, and with the
+// suggested 5th key they beat the condition criterion's 5 keys on 6 of 7 clips.
+// A clip without a gait period gets the condition criterion's keys, with a note.
+inline constexpr KeyCriterion kDefaultKeyCriterion = KeyCriterion::kPhase;
+
 struct KeysOptions {
   std::string model;
   int count = 4;
-  KeyCriterion criterion = KeyCriterion::kCondition;
+  KeyCriterion criterion = kDefaultKeyCriterion;
   KeyModelVariant variant = KeyModelVariant::kAffine;  // the study's is linear
   Trajectories trajectories = Trajectories::kRaw;
   std::string reference;  // POSES CSV (model/pose_matrix.h), optional

@@ -14,6 +14,7 @@
 
 #include "keyanim/app/key_model_fit.h"
 #include "keyanim/app/key_poses.h"
+#include "keyanim/app/key_selection.h"
 #include "keyanim/app/messages.h"
 #include "keyanim/app/segmentation_hints.h"
 #include "keyanim/base/progress.h"
@@ -29,7 +30,7 @@ struct RunOptions {
   KeyPosesSource poses;  // empty path: stop after the keys, write the pose template
   std::string out_dir;
   int num_keys = 4;
-  KeyCriterion criterion = KeyCriterion::kCondition;  // kCondition or kPhase
+  KeyCriterion criterion = kDefaultKeyCriterion;  // kPhase or kCondition
   FitOptions fit;
   SilhouetteMethod method = SilhouetteMethod::kAuto;
   SegmentationHints hints;  // a prompt, the user's masks, the learned model
