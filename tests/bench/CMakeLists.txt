@@ -21,3 +21,9 @@ add_executable(weights_ablation ${CMAKE_CURRENT_SOURCE_DIR}/weights_ablation.cc
 target_link_libraries(weights_ablation PRIVATE keyanim_exporter keyanim_core fmt::fmt
                       ${OpenCV_LIBS} keyanim_warnings)
 target_compile_definitions(weights_ablation PRIVATE KEYANIM_TEST_DATA_DIR="${KEYANIM_DATA_DIR}")
+# The lowest span floor over key sets (docs/weights.md, "4 keys"): a bound on every criterion.
+add_executable(floor_search ${CMAKE_CURRENT_SOURCE_DIR}/floor_search.cc
+                            ${CMAKE_CURRENT_SOURCE_DIR}/ablation_support.cc)
+target_link_libraries(floor_search PRIVATE keyanim_exporter keyanim_core fmt::fmt
+                      ${OpenCV_LIBS} keyanim_warnings)
+target_compile_definitions(floor_search PRIVATE KEYANIM_TEST_DATA_DIR="${KEYANIM_DATA_DIR}")
