@@ -3,9 +3,10 @@
 # build dir of their own (${FUZZ_BUILD_DIR:-build-fuzz}) and runs each from
 # the seed corpus alone (a fresh corpus folder every time) for a fixed number
 # of inputs, about 30 s of this project's 2-core machine, capped at
-# ${FUZZ_SMOKE_SECONDS:-60} s. A fixed seed and a fixed count make the smoke
-# replay the same inputs on every machine: a time budget alone let a faster
-# machine reach inputs no one had run here. Fails on the first target that
+# ${FUZZ_SMOKE_SECONDS:-60} s. A fixed seed and a fixed count make every
+# machine replay the same sequence of inputs, a slower one (stopped by the
+# cap) a prefix of it, so CI runs no input the counts were not run with
+# locally. Fails on the first target that
 # finds a crash, leak, hang or memory blow-up; its input is left in
 # build-fuzz/findings/<target>/. FUZZ_SMOKE_SCALE=2 doubles every count.
 set -euo pipefail
@@ -45,6 +46,11 @@ for t in "${TARGETS[@]}"; do
     exit 1
   fi
   # The last count is the fuzzer's own (the rig import's probe children print theirs too).
-  echo "fuzz_smoke: $t ok: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -n 1 | awk '{print $2}') runs in $(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | tail -n 1 | awk '{print $5}') s"
+  done_runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -n 1 | awk '{print $2}')
+  done_runs=${done_runs:-0}
+  if ((done_runs < RUNS[$t] * SCALE)); then
+    echo "fuzz_smoke: $t: the ${SECS} s cap stopped it after $done_runs of $((RUNS[$t] * SCALE)) inputs (a prefix of the sequence)"
+  fi
+  echo "fuzz_smoke: $t ok: $done_runs runs in $(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | tail -n 1 | awk '{print $5}') s"
 done
 echo "fuzz_smoke: all ${#TARGETS[@]} targets clean in $(($(date +%s) - start)) s"

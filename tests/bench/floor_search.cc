@@ -102,6 +102,50 @@ double Choose(int n, int k) {
   return c;
 }
 
+// The lowest floor found on one clip, and how it was searched.
+struct Found {
+  std::vector<int> keys;
+  double floor = 1e9;
+  bool exhaustive = false;
+};
+
+Found SearchClip(int n, int k, double exhaustive_max, int restarts, Search* s) {
+  Found out;
+  out.exhaustive = Choose(n, k) <= exhaustive_max;
+  if (out.exhaustive) {
+    Exhaustive(n, k, s, &out.keys, &out.floor);
+    return out;
+  }
+  for (int r = 0; r < restarts; ++r) {
+    std::vector<int> start;  // even over the clip, shifted by r / restarts of a spacing
+    for (int i = 0; i < k; ++i) start.push_back((n * i + n * r / restarts) / k % n);
+    std::sort(start.begin(), start.end());
+    start.erase(std::unique(start.begin(), start.end()), start.end());
+    if (static_cast<int>(start.size()) < k) continue;
+    const std::vector<int> found = Descend(n, start, s);
+    const double f = s->Floor(found);
+    if (f < out.floor) out.floor = f, out.keys = found;
+  }
+  return out;
+}
+
+// --clips a,b, else every clip folder of `data`, sorted.
+std::vector<std::string> ClipNames(const std::map<std::string, std::string>& args,
+                                   const fs::path& data) {
+  std::vector<std::string> clips;
+  if (args.count("--clips")) {
+    const std::string& s = args.at("--clips");
+    for (size_t a = 0, b; a <= s.size(); a = b + 1) {
+      b = std::min(s.find(',', a), s.size());
+      clips.push_back(s.substr(a, b - a));
+    }
+    return clips;
+  }
+  for (const auto& e : fs::directory_iterator(data / "clips")) clips.push_back(e.path().filename());
+  std::sort(clips.begin(), clips.end());
+  return clips;
+}
+
 }  // namespace
 }  // namespace keyanim
 
@@ -121,18 +165,7 @@ int main(int argc, char** argv) {
   const double exhaustive_max = num("--exhaustive-max", 2000);
   const int restarts = static_cast<int>(num("--restarts", 8));
   const int refine = static_cast<int>(num("--refine", 20));
-  std::vector<std::string> clips;
-  if (args.count("--clips")) {
-    const std::string& s = args["--clips"];
-    for (size_t a = 0, b; a <= s.size(); a = b + 1) {
-      b = std::min(s.find(',', a), s.size());
-      clips.push_back(s.substr(a, b - a));
-    }
-  } else {
-    for (const auto& e : fs::directory_iterator(data / "clips"))
-      clips.push_back(e.path().filename());
-    std::sort(clips.begin(), clips.end());
-  }
+  const std::vector<std::string> clips = ClipNames(args, data);
   std::printf(
       "| clip | frames | K | search | sets evaluated | lowest plain floor | its keys | its "
       "refined floor | sets <= 5 deg (plain) | s |\n|---|---|---|---|---|---|---|---|---|---|\n");
@@ -146,31 +179,16 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     Search s;
     s.d = &*d;
-    std::vector<int> best;
-    double best_floor = 1e9;
-    const bool exhaustive = Choose(n, k) <= exhaustive_max;
-    if (exhaustive) {
-      Exhaustive(n, k, &s, &best, &best_floor);
-    } else {
-      for (int r = 0; r < restarts; ++r) {
-        std::vector<int> start;  // even over the clip, shifted by r / restarts of a spacing
-        for (int i = 0; i < k; ++i) start.push_back((n * i + n * r / restarts) / k % n);
-        std::sort(start.begin(), start.end());
-        start.erase(std::unique(start.begin(), start.end()), start.end());
-        if (static_cast<int>(start.size()) < k) continue;
-        const std::vector<int> found = Descend(n, start, &s);
-        const double f = s.Floor(found);
-        if (f < best_floor) best_floor = f, best = found;
-      }
-    }
-    const double refined = s.Compute(best, refine);
+    const Found found = SearchClip(n, k, exhaustive_max, restarts, &s);
+    const double refined = s.Compute(found.keys, refine);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::string keys;
-    for (int f : best) keys += (keys.empty() ? "" : ", ") + std::to_string(f);
-    const std::string search = exhaustive ? "exhaustive" : fmt::format("descent x{}", restarts);
+    for (int f : found.keys) keys += (keys.empty() ? "" : ", ") + std::to_string(f);
+    const std::string search =
+        found.exhaustive ? "exhaustive" : fmt::format("descent x{}", restarts);
     std::printf("| %s | %d | %d | %s | %d | %.2f | {%s} | %.2f | %d | %.0f |\n", clip.c_str(), n, k,
-                search.c_str(), s.evaluated, best_floor, keys.c_str(), refined, s.at_most_5, secs);
+                search.c_str(), s.evaluated, found.floor, keys.c_str(), refined, s.at_most_5, secs);
     std::fflush(stdout);
   }
   return 0;

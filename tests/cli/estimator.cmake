@@ -13,7 +13,7 @@ set_tests_properties(cli.predict.estimator_unknown PROPERTIES
 # kaPredict -estimator render in a script, on the bundled sample: it names the fitted view and a
 # silhouette agreement at the keys in the proxies' measured range (0.84-0.93 on the shared
 # clips, docs/weights.md), and the baked error stays within 1.3x the span floor of those keys
-# (5.9 deg for the plate's condition keys: 7.7 deg).
+# (5.9 deg for the plate's condition keys, which the script selects: 7.7 deg).
 set(_kr_clip ${PROJECT_SOURCE_DIR}/assets/clips/horse_breed_gallop_plate)
 set(_kr_rig ${PROJECT_SOURCE_DIR}/assets/rigs/horse_breed)
 add_test(NAME cli.exec.kapredict_render
@@ -21,4 +21,4 @@ add_test(NAME cli.exec.kapredict_render
                  -D rig=${_kr_rig}/horse_breed.glb -D clip=${_kr_clip}
                  -D poses=${_kr_rig}/gallop.gt.csv -D out=${KEYANIM_TEST_TMP_DIR}/kapredict_render)
 set_tests_properties(cli.exec.kapredict_render PROPERTIES PASS_REGULAR_EXPRESSION
-  "12 frames, 4 keys \\(render, quaternion\\): render; render: view yaw -?[0-9]+°, pitch -?[0-9]+° \\(silhouette agreement at the keys 0\\.(8[4-9]|9[0-3])[0-9]*\\)[^\n]*\n.*mean_joint_error_deg ([0-6]\\.[0-9]+|7\\.[0-6][0-9]*) ")
+  "12 frames, 4 keys \\(quaternion\\): render; view yaw -?[0-9]+°, pitch -?[0-9]+° \\(silhouette agreement at the keys 0\\.(8[4-9]|9[0-3])[0-9]*\\)[^\n]*\n.*mean_joint_error_deg ([0-6]\\.[0-9]+|7\\.[0-6][0-9]*) ")

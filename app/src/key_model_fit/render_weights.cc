@@ -17,10 +17,15 @@ Result<std::string> SilhouettesFolderOf(const std::string& model_path) {
   std::error_code ec;
   if (fs::is_directory(model_path, ec)) return model_path;
   KEYANIM_ASSIGN_OR_RETURN(AnalysisModel model, LoadAnalysisModel(model_path));
-  if (model.source_folder.empty() || !fs::is_directory(model.source_folder, ec))
-    return NotFound(model_path + ": --estimator render needs the silhouettes the model was made " +
-                    "from, and its source folder '" + model.source_folder + "' is not there");
-  return model.source_folder;
+  // A relative folder is as `analyze` was given it, from where it ran; failing
+  // that, it is looked for beside the model file.
+  const fs::path folder = model.source_folder;
+  if (!folder.empty() && fs::is_directory(folder, ec)) return folder.string();
+  const fs::path beside = fs::path(model_path).parent_path() / folder;
+  if (!folder.empty() && folder.is_relative() && fs::is_directory(beside, ec))
+    return beside.string();
+  return NotFound(model_path + ": --estimator render needs the silhouettes the model was made " +
+                  "from, and its source folder '" + model.source_folder + "' is not there");
 }
 
 Status RefineByRendering(const Rig& rig, const KeyPoses& poses, const std::string& silhouettes_dir,
@@ -46,7 +51,7 @@ Status RefineByRendering(const Rig& rig, const KeyPoses& poses, const Silhouette
                                                     observed, fit->weights, ro));
   fit->weights = std::move(r.weights);
   *summary = fmt::format(
-      "render: view yaw {:.0f}°, pitch {:.0f}° (silhouette agreement at the keys {:.3f}); "
+      "view yaw {:.0f}°, pitch {:.0f}° (silhouette agreement at the keys {:.3f}); "
       "mean agreement {:.3f} -> {:.3f} over {} frames, {} silhouettes rendered",
       r.view.view.yaw_deg, r.view.view.pitch_deg, r.view.key_iou, r.start_iou.mean(),
       r.refined_iou.mean(), fit->num_frames(), r.evaluations);

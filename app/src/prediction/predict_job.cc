@@ -42,8 +42,9 @@ Result<PredictResult> RunPredict(const PredictOptions& o) {
   if (fit->estimator == WeightSource::kRender) {
     KEYANIM_ASSIGN_OR_RETURN(const std::string folder, SilhouettesFolderOf(o.model));
     std::string summary;
-    KEYANIM_RETURN_IF_ERROR(RefineByRendering(rig, poses, folder, &*fit, &summary));
-    r.messages.Info(summary);
+    KEYANIM_RETURN_IF_ERROR(
+        RefineByRendering(rig, poses, folder, &*fit, &summary).WithContext(BaseName(o.model)));
+    r.messages.Info("render: " + summary);
   }
   Result<Prediction> prediction = Predict(*fit, TargetOf(rig), poses);
   if (!prediction.ok()) return prediction.status().WithContext(BaseName(o.model));

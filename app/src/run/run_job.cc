@@ -166,7 +166,7 @@ Status AddPrediction(const RunOptions& o, const RunFolder& folder, const Rig& ri
   if (fit.estimator == WeightSource::kRender) {
     std::string summary;
     KEYANIM_RETURN_IF_ERROR(RefineByRendering(rig, poses, folder.alias.staging, &fit, &summary));
-    messages->Info(folder.alias.InText(summary));
+    messages->Info("render: " + folder.alias.InText(summary));
   }
   KEYANIM_ASSIGN_OR_RETURN(Prediction prediction, Predict(fit, TargetOf(rig), poses));
   PredictionFileOptions fo;

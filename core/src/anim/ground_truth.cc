@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/json_int.h"
 #include "keyanim/base/file_util.h"
 
 namespace keyanim {
@@ -168,17 +169,17 @@ Result<FrameMap> ReadFrameMap(const std::string& path) {
   if (j.contains("animation") && j["animation"].is_string()) map.animation = j["animation"];
   for (size_t i = 0; i < j["records"].size(); ++i) {
     const nlohmann::json& r = j["records"][i];
-    const bool frame_ok = r.is_object() && r.contains("anim_frame") &&
-                          r["anim_frame"].is_number_integer() &&
-                          !r["anim_frame"].is_number_float() &&
-                          (r["anim_frame"].is_number_unsigned()
-                               ? r["anim_frame"].get<std::uint64_t>() <= INT32_MAX
-                               : r["anim_frame"].get<std::int64_t>() >= 0 &&
-                                     r["anim_frame"].get<std::int64_t>() <= INT32_MAX);
-    if (!frame_ok)
+    int frame = -1;
+    try {
+      if (r.is_object() && r.contains("anim_frame"))
+        frame = internal::JsonInt(r["anim_frame"], "anim_frame", 0, INT32_MAX);
+    } catch (const internal::JsonIntError&) {
+      frame = -1;
+    }
+    if (frame < 0)
       return DataLoss(name + ": records[" + std::to_string(i) +
                       "] has no anim_frame in 0..2147483647");
-    map.anim_frame.push_back(r["anim_frame"].get<int>());
+    map.anim_frame.push_back(frame);
   }
   return map;
 }

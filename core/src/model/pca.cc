@@ -280,7 +280,9 @@ Result<PcaResult> ComputePca(const FrameRows& frames, const PcaOptions& options)
   const std::vector<Eigen::Index> varying = frames.VaryingPixels();
   if (varying.empty()) return FailedPrecondition("PCA: all frames are identical (no variance)");
   bool solved = false;
-  if (static_cast<Eigen::Index>(varying.size()) < frames.cols()) {
+  // The reduced solve needs two varying pixels (Lanczos: nev < ncv <= dim);
+  // with fewer, the every-pixel solve below answers.
+  if (varying.size() >= 2 && static_cast<Eigen::Index>(varying.size()) < frames.cols()) {
     KEYANIM_ASSIGN_OR_RETURN(solved, PartialPcaOfVarying(frames, varying, options, &result));
   }
   if (!solved) KEYANIM_RETURN_IF_ERROR(PartialPca(frames, options, &result));

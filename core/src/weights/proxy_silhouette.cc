@@ -10,6 +10,15 @@ namespace keyanim {
 
 namespace {
 
+// `v` as an int within [lo, hi], clamped as a double first: a pose far off
+// the grid (or NaN, which goes to lo) must not reach an out-of-range cast,
+// which is undefined behaviour.
+int ClampToInt(double v, int lo, int hi) {
+  if (!(v >= lo)) return lo;
+  if (v > hi) return hi;
+  return static_cast<int>(v);
+}
+
 constexpr double kPi = 3.14159265358979323846;
 
 // Anti-aliased union of the ellipses, offset by `shift` (crop pixels), into `out`.
@@ -22,10 +31,10 @@ void FillUnion(const std::vector<Ellipse2>& ellipses, const Eigen::Vector2d& shi
     const Eigen::Matrix2d q = e.shape.inverse();
     const Eigen::Vector2d c = e.center + shift;
     const double hx = std::sqrt(e.shape(0, 0)) + 1, hy = std::sqrt(e.shape(1, 1)) + 1;
-    const int x0 = std::max(0, static_cast<int>(std::floor(c.x() - hx)));
-    const int x1 = std::min(grid.width - 1, static_cast<int>(std::ceil(c.x() + hx)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(c.y() - hy)));
-    const int y1 = std::min(grid.height - 1, static_cast<int>(std::ceil(c.y() + hy)));
+    const int x0 = ClampToInt(std::floor(c.x() - hx), 0, grid.width);
+    const int x1 = ClampToInt(std::ceil(c.x() + hx), -1, grid.width - 1);
+    const int y0 = ClampToInt(std::floor(c.y() - hy), 0, grid.height);
+    const int y1 = ClampToInt(std::ceil(c.y() + hy), -1, grid.height - 1);
     for (int y = y0; y <= y1; ++y) {
       const double dy = y + 0.5 - c.y();
       for (int x = x0; x <= x1; ++x) {
@@ -62,15 +71,15 @@ void FillTriangleRows(const Eigen::Vector2d* v, int sw, int sh, std::vector<uint
   }
   const double ylo = std::min({v[0].y(), v[1].y(), v[2].y()});
   const double yhi = std::max({v[0].y(), v[1].y(), v[2].y()});
-  const int y0 = std::max(0, static_cast<int>(std::ceil(ylo - 0.5)));
-  const int y1 = std::min(sh - 1, static_cast<int>(std::floor(yhi - 0.5)));
+  const int y0 = ClampToInt(std::ceil(ylo - 0.5), 0, sh);
+  const int y1 = ClampToInt(std::floor(yhi - 0.5), -1, sh - 1);
   for (int y = y0; y <= y1; ++y) {
     const double py = y + 0.5;
     double lo = -1.0, hi = sw + 1.0;
     for (int i = 0; i < nlo; ++i) lo = std::max(lo, lo_c[i][0] + lo_c[i][1] * py);
     for (int i = 0; i < nhi; ++i) hi = std::min(hi, hi_c[i][0] + hi_c[i][1] * py);
-    const int x0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-    const int x1 = std::min(sw - 1, static_cast<int>(std::floor(hi - 0.5)));
+    const int x0 = ClampToInt(std::ceil(lo - 0.5), 0, sw);
+    const int x1 = ClampToInt(std::floor(hi - 0.5), -1, sw - 1);
     if (x1 >= x0) std::fill_n(samples->begin() + static_cast<size_t>(y) * sw + x0, x1 - x0 + 1, 1);
   }
 }

@@ -156,6 +156,16 @@ ViewFit FitView(const BlendRenderer& r, const KeyPoses& keys, const Eigen::Matri
   return best;
 }
 
+}  // namespace
+
+Eigen::VectorXf AddKeyResiduals(Eigen::VectorXf image, const Eigen::MatrixXf& residuals,
+                                const Eigen::VectorXd& weights) {
+  if (residuals.size() == 0) return image;
+  return (image + residuals * weights.cast<float>()).cwiseMax(0.0f).cwiseMin(1.0f);
+}
+
+namespace {
+
 // Pattern search of one frame's weights (header, step 2).
 Eigen::VectorXd RefineFrame(const BlendRenderer& r, const OrthoView& view,
                             const Eigen::VectorXf& obs, const Eigen::VectorXd& start,
@@ -164,11 +174,8 @@ Eigen::VectorXd RefineFrame(const BlendRenderer& r, const OrthoView& view,
   auto score = [&](const Eigen::VectorXd& w) {
     ++*evaluations;
     const Eigen::VectorXd dev = w - start;
-    Eigen::VectorXf img = r.Render(w, view);
-    if (residuals.size() > 0)
-      img = (img + residuals * w.cast<float>()).cwiseMax(0.0f).cwiseMin(1.0f);
-    return SoftIoU(img, obs) - o.prior_weight * dev.squaredNorm() -
-           o.smooth_weight * (dev - prev_dev).squaredNorm();
+    return SoftIoU(AddKeyResiduals(r.Render(w, view), residuals, w), obs) -
+           o.prior_weight * dev.squaredNorm() - o.smooth_weight * (dev - prev_dev).squaredNorm();
   };
   Eigen::VectorXd w = start;
   double best = score(w);
@@ -259,7 +266,7 @@ Result<RenderCompareResult> RefineWeightsByRendering(const Skeleton& skeleton, i
   for (int f = 0; f < n; ++f) {
     const Eigen::VectorXf obs = observed.row(f).transpose().cast<float>();
     const Eigen::VectorXd s = out.weights.row(f).transpose();
-    out.start_iou[f] = SoftIoU(r.Render(s, out.view.view), obs);
+    out.start_iou[f] = SoftIoU(AddKeyResiduals(r.Render(s, out.view.view), residuals, s), obs);
     if (is_key[f]) {
       out.refined_iou[f] = out.start_iou[f];
       prev_dev.setZero();
@@ -267,7 +274,7 @@ Result<RenderCompareResult> RefineWeightsByRendering(const Skeleton& skeleton, i
     }
     const Eigen::VectorXd w =
         RefineFrame(r, out.view.view, obs, s, prev_dev, residuals, options, &out.evaluations);
-    out.refined_iou[f] = SoftIoU(r.Render(w, out.view.view), obs);
+    out.refined_iou[f] = SoftIoU(AddKeyResiduals(r.Render(w, out.view.view), residuals, w), obs);
     out.weights.row(f) = w.transpose();
     prev_dev = w - s;
   }

@@ -33,9 +33,8 @@ Result<RenderedAgreement> ComputeRenderedAgreement(const Skeleton& skeleton, int
     const Eigen::VectorXd w = weights.row(f).transpose();
     KEYANIM_ASSIGN_OR_RETURN(Eigen::VectorXf img, RenderBlend(skeleton, pelvis, pieces, keys, w,
                                                               out.view.view, options));
-    if (residuals.size() > 0)
-      img = (img + residuals * w.cast<float>()).cwiseMax(0.0f).cwiseMin(1.0f);
-    out.agreement[f] = SoftIoU(img, observed.row(f).transpose().cast<float>());
+    out.agreement[f] = SoftIoU(AddKeyResiduals(std::move(img), residuals, w),
+                               observed.row(f).transpose().cast<float>());
   }
   return out;
 }

@@ -24,8 +24,8 @@ KEYANIM_JOB_COMMAND(Keys, "keys", app::RunKeys, app::KeysOptions,
           "With --suggest: the current keys, 0-based (default: --count "
           "keys of --criterion)")
     .Flag("estimator", &O::estimator,
-          "With --suggest: the weights the prediction will use: key-model (--variant), rbf or "
-          "phase",
+          "With --suggest: the weights the prediction will use: phase, key-model (--variant), "
+          "rbf, or render (measured by its phase start)",
           kShowDefault)
     .Flag("json", &O::json, "Print JSON");
 }

@@ -224,9 +224,9 @@ class PredictCommand : public NodeMemberCommand<std::optional<FittedKeyModel>> {
           app::RefineByRendering(*rig, poses.poses, *node->silhouettes(), &*fitted, &render));
       render = "; " + render;
     }
-    SetResult(fmt::format("{} frames, {} keys ({}, {}): {}{}", fitted->num_frames(),
-                          fitted->keys.size(), app::WeightSourceName(fitted->estimator),
-                          BlendSpaceName(fo.blend), app::WeightsSummary(*fitted),
+    SetResult(fmt::format("{} frames, {} keys ({}): {}{}", fitted->num_frames(),
+                          fitted->keys.size(), BlendSpaceName(fo.blend),
+                          app::WeightsSummary(*fitted),
                           fitted->note.empty() ? "" : " (note: " + fitted->note + ")") +
               render);
     return Apply(host, std::move(*fitted));

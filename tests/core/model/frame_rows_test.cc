@@ -153,6 +153,23 @@ TEST(FrameRows, FewVaryingPixelsFallBackToEveryPixel) {
     EXPECT_NEAR(r->eigenvalues(k), d->eigenvalues(k), 1e-8 * d->eigenvalues(k)) << k;
 }
 
+// One varying pixel: too few for the reduced Lanczos solve, which must not
+// fail the PCA: the every-pixel solve finds the one eigenvalue, the pixel's
+// centred sum of squares.
+TEST(FrameRows, OneVaryingPixelFallsBackToEveryPixel) {
+  const int n = 300, p = 40;
+  std::vector<uint8_t> bytes(static_cast<size_t>(n) * p, 9);
+  for (int i = 0; i < n; ++i) bytes[static_cast<size_t>(i) * p + 5] = i % 2 ? 255 : 0;
+  PcaOptions o;
+  o.solver = PcaSolver::kPartial;
+  auto r = ComputePca(FrameRows(bytes.data(), n, p), o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_GE(r->eigenvalues.size(), 1);
+  // Values 0 and 1 (255 / 255) in equal numbers: mean 0.5, each frame 0.25 away squared.
+  EXPECT_NEAR(r->eigenvalues(0), n * 0.25, 1e-9 * n);
+  EXPECT_NEAR(std::abs(r->components(5, 0)), 1.0, 1e-12);
+}
+
 // Up to kDensePcaMaxFrames frames the 8-bit input takes the dense path on the
 // same doubles: the model is bit-identical to the double matrix's.
 TEST(FrameRows, DenseAnalysisIsBitIdentical) {

@@ -73,7 +73,9 @@ TEST(RenderCompare, RefinementRecoversKnownBlendsAndKeepsKeysExact) {
   const std::vector<double> t = {0.0, 1.0, 0.3, 0.5, 0.75};
   const Eigen::MatrixXd obs = Observe(c, t);
   Eigen::MatrixXd start(5, 2);
-  start << 1, 0, 0, 1, 0.6, 0.4, 0.8, 0.2, 0.4, 0.6;  // non-key rows 0.3 / 0.3 / 0.35 off
+  // Key rows off one-hot (the refinement must restore them); non-key rows
+  // 0.3 / 0.3 / 0.35 off the truth.
+  start << 0.7, 0.3, 0.2, 0.8, 0.6, 0.4, 0.8, 0.2, 0.4, 0.6;
   c.options.prior_weight = 0, c.options.smooth_weight = 0;
   Result<RenderCompareResult> r = RefineWeightsByRendering(c.rig.skeleton, c.rig.PelvisJoint(),
                                                            c.pieces, c.keys, obs, start, c.options);
@@ -86,13 +88,14 @@ TEST(RenderCompare, RefinementRecoversKnownBlendsAndKeepsKeysExact) {
     EXPECT_NEAR(r->weights.row(f).sum(), 1.0, 1e-12);
     EXPECT_GT(r->refined_iou[f], r->start_iou[f]);
   }
-  // A strong prior keeps the start: moving 0.3 costs 2 * 0.3^2 * 100 = 18
-  // IoU units, more than the whole IoU.
+  // A strong prior keeps the start: even the smallest step, 0.025 along
+  // e_a - e_b, costs 100 * 2 * 0.025^2 = 0.125 IoU units, more than such a
+  // step can gain, so not one step is taken.
   c.options.prior_weight = 100;
   r = RefineWeightsByRendering(c.rig.skeleton, c.rig.PelvisJoint(), c.pieces, c.keys, obs, start,
                                c.options);
   ASSERT_TRUE(r.ok());
-  for (int f = 2; f < 5; ++f) EXPECT_NEAR(r->weights(f, 1), start(f, 1), 0.03);
+  for (int f = 2; f < 5; ++f) EXPECT_NEAR(r->weights(f, 1), start(f, 1), 1e-12);
 }
 
 TEST(RenderCompare, SearchMovesOnlyTheKeysTheStartBlends) {

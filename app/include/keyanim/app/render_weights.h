@@ -19,13 +19,14 @@ namespace keyanim::app {
 
 // The silhouettes folder behind `model_path`: the folder itself
 // (keyanim silhouettes --out DIR), or the folder the model file was analysed
-// from (its source_folder). NotFound when there is none.
+// from (its source_folder: as recorded, else beside the model file when
+// relative). NotFound when there is none.
 Result<std::string> SilhouettesFolderOf(const std::string& model_path);
 
 // Refines fit->weights (n x K, the start: phase, or the key model after
 // phase's fallback) against `silhouettes` (n frames, the ones the fit's
 // projections came from), for `poses` on `rig`. Sets *summary to the fitted
-// view and the silhouette agreement before and after. Errors: a frame count
+// view and the silhouette agreement before and after ("view yaw ..."). Errors: a frame count
 // not the fit's (naming silhouettes.source), a rig whose proxies cannot be
 // built.
 Status RefineByRendering(const Rig& rig, const KeyPoses& poses, const Silhouettes& silhouettes,

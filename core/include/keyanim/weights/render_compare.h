@@ -71,9 +71,11 @@ struct ViewFit {
 struct RenderCompareResult {
   Eigen::MatrixXd weights;  // n x K; rows keep the start's sum; one-hot at the key frames
   ViewFit view;
-  Eigen::VectorXd start_iou;    // n: soft IoU of the start's pose per frame
-  Eigen::VectorXd refined_iou;  // n: the same for the refined weights
-  long evaluations = 0;         // silhouettes rendered (for the timing)
+  // n: soft IoU per frame of the start's pose, and of the refined one, each as
+  // the search compares it (AddKeyResiduals when options.key_residuals).
+  Eigen::VectorXd start_iou;
+  Eigen::VectorXd refined_iou;
+  long evaluations = 0;  // silhouettes rendered (for the timing)
 };
 
 // `pieces` the rig's proxies (rig/build_pieces.h; options.geometry picks
@@ -93,6 +95,12 @@ Result<RenderCompareResult> RefineWeightsByRendering(const Skeleton& skeleton, i
                                                      const Eigen::MatrixXd& observed,
                                                      const Eigen::MatrixXd& start,
                                                      const RenderCompareOptions& options);
+
+// render(w) + R w clamped to [0, 1] (R: n_pixels x K, the key frames'
+// observed - rendered crops; options.key_residuals), the image the search and
+// the reported agreements compare; `image` unchanged when R is empty.
+Eigen::VectorXf AddKeyResiduals(Eigen::VectorXf image, const Eigen::MatrixXf& residuals,
+                                const Eigen::VectorXd& weights);
 
 // One silhouette: the key poses blended with `weights` (K) in options.blend,
 // posed, projected with `view`, rasterised into options.grid. For tests and
