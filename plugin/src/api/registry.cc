@@ -1,7 +1,9 @@
 #include "keyanim/plugin/api/registry.h"
 
 #include <algorithm>
+#include <exception>
 #include <fstream>
+#include <new>
 #include <sstream>
 
 namespace keyanim::plugin {
@@ -145,7 +147,17 @@ Result<std::unique_ptr<Command>> Run(const CommandEntry& entry, Host& host,
                                      const ArgDatabase& args) {
   std::unique_ptr<Command> command = entry.create();
   if (command == nullptr) return Internal(entry.name + ": creator returned no command");
-  const Status status = command->DoIt(args, host);
+  // The registry is every host's boundary (the CLI, the viewer's console, a
+  // script): a command's exception becomes its one-line error here, so a
+  // console survives it.
+  Status status;
+  try {
+    status = command->DoIt(args, host);
+  } catch (const std::bad_alloc&) {
+    status = Internal("out of memory");
+  } catch (const std::exception& e) {
+    status = Internal(e.what());
+  }
   if (status.ok()) return command;
   // The file commands' Run* functions already name themselves ("keys: ..."):
   // one prefix, not "keys: keys: ...".

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,16 @@ class FailingCommand : public Command {
   Status DoIt(const ArgDatabase&, Host&) override { return DataLoss("it failed"); }
 };
 
+// Commands that throw: the registry turns each into the command's one-line error.
+class ThrowingCommand : public Command {
+ public:
+  Status DoIt(const ArgDatabase&, Host&) override { throw std::runtime_error("boom"); }
+};
+class OutOfMemoryCommand : public Command {
+ public:
+  Status DoIt(const ArgDatabase&, Host&) override { throw std::bad_alloc(); }
+};
+
 // Undoable, but its UndoIt fails: the stack must then stay as it was.
 class StuckCommand : public Command {
  public:
@@ -104,6 +116,8 @@ class RegistryTest : public ::testing::Test {
           Entry("grp sub deep", &CreateCommand<NamedCommand<kGrpSubDeep>>,
                 &NamedCommand<kGrpSubDeep>::MakeSyntax),
           Entry("fail", &CreateCommand<FailingCommand>),
+          Entry("throws", &CreateCommand<ThrowingCommand>),
+          Entry("oom", &CreateCommand<OutOfMemoryCommand>),
           Entry("stuck", &CreateCommand<StuckCommand>)}) {
       Status s = registry_.RegisterCommand(e);
       EXPECT_TRUE(s.ok()) << s.message();
@@ -142,8 +156,8 @@ TEST_F(RegistryTest, RegistrationErrors) {
   EXPECT_TRUE(registry_.FindCommand("echo")->syntax == &EchoCommand::MakeSyntax);
   EXPECT_EQ(registry_.DeregisterCommand("nothing").code(), StatusCode::kNotFound);
   EXPECT_EQ(registry_.CommandNames(),
-            (std::vector<std::string>{"echo", "fail", "grp", "grp sub", "grp sub deep", "stepTime",
-                                      "stuck"}));
+            (std::vector<std::string>{"echo", "fail", "grp", "grp sub", "grp sub deep", "oom",
+                                      "stepTime", "stuck", "throws"}));
 }
 
 TEST_F(RegistryTest, DuplicateErrorNamesTheOwner) {
@@ -251,6 +265,12 @@ TEST_F(RegistryTest, ANewPushClearsTheRedoSide) {
   undo_.Clear();
   EXPECT_FALSE(undo_.CanUndo());
   EXPECT_FALSE(undo_.CanRedo());
+}
+
+TEST_F(RegistryTest, ACommandsExceptionIsItsOneLineError) {
+  EXPECT_EQ(Error("throws"), "throws: boom");
+  EXPECT_EQ(Error("oom"), "oom: out of memory");
+  EXPECT_EQ(Run("echo still"), "still");  // the registry keeps working after either
 }
 
 TEST_F(RegistryTest, AFailedUndoLeavesTheStackUnchanged) {
