@@ -10,6 +10,7 @@
 #include "keyanim/app/report.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/keys/condition.h"
+#include "keyanim/keys/select_keys.h"
 #include "keyanim/keys/spline.h"
 #include "report/report_internal.h"
 #include "report/svg_plot.h"
@@ -218,7 +219,16 @@ Result<ReportData> BuildReportData(const ReportOptions& options) {
       if (Result<ClusterFitData> cf = report::ClusterFit(m.trajectories, nk); cf.ok())
         d.cluster = std::move(*cf), d.has_cluster = true;
   }
-  d.keys = o.keys.empty() ? d.condition_keys : o.keys;
+  if (o.keys.empty()) {
+    // The keys `keyanim keys` picks by default (phase, or condition without
+    // a gait period); the condition keys when those cannot be had.
+    KeyModelOptions km;
+    km.variant = co.model.variant;
+    Result<std::vector<int>> chosen = SelectKeys(p, nk, kDefaultKeyCriterion, {}, km);
+    d.keys = chosen.ok() ? *chosen : d.condition_keys;
+  } else {
+    d.keys = o.keys;
+  }
   for (int k : d.keys)
     if (k < 0 || k >= m.num_frames)
       return InvalidArgument("report: key " + std::to_string(k) + " is outside the model's " +

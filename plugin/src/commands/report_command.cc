@@ -8,7 +8,7 @@ KEYANIM_JOB_COMMAND(
     .Arg("model", &O::model, "Model file (keyanim analyze)")
     .Flag("out", &O::out, "HTML file to write", kRequired)
     .Flag("cycles", &O::cycles, "Cycles file (default MODEL.cycles.json, else computed)")
-    .Flag("keys", &O::keys, "Key frames to highlight, 0-based (default: condition)")
+    .Flag("keys", &O::keys, "Key frames to highlight, 0-based (default: the keys `keyanim keys` picks)")
     .Flag("count", &O::num_keys, "Number of keys the criteria choose", kShowDefault, "n")
     .Flag("max-thumbnails", &O::max_thumbnails, "Contact sheet size (every k-th frame)",
           kShowDefault);

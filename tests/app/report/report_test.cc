@@ -131,9 +131,15 @@ TEST_F(Report, NumbersBehindThePlots) {
   ASSERT_GE(starts.size(), 3u);
   for (size_t i = 1; i < starts.size(); ++i) EXPECT_EQ(starts[i] - starts[i - 1], 10);
   EXPECT_EQ(j["cycles"]["mean"][0].size(), 10u);
-  // Keys: the condition criterion's, 4 distinct frames; the spline's too.
-  EXPECT_EQ(j["keys"], j["condition_keys"]);
-  EXPECT_EQ(j["keys"].size(), 4u);
+  // Keys: keyanim keys' default, the phase criterion's: 4 frames a quarter of
+  // the 10-frame cycle apart (2.5 frames, so 2 or 3 on whole frames).
+  const std::vector<int> keys = j["keys"];
+  ASSERT_EQ(keys.size(), 4u);
+  for (size_t i = 1; i < keys.size(); ++i) {
+    EXPECT_GE(keys[i] - keys[i - 1], 2) << i;
+    EXPECT_LE(keys[i] - keys[i - 1], 3) << i;
+  }
+  EXPECT_EQ(j["condition_keys"].size(), 4u);
   EXPECT_EQ(j["spline_keys"].size(), 4u);
   EXPECT_GT(j["condition"].get<double>(), 1.0);
   // Contact sheet: every frame, embedded; the keys framed.
