@@ -14,9 +14,7 @@ WeightEstimator EstimatorOf(WeightSource source, KeyModelVariant variant) {
 }
 
 const char* WeightsName(WeightSource source, KeyModelVariant variant) {
-  if (source == WeightSource::kRbf) return "rbf";
-  if (source == WeightSource::kPhase) return "phase";
-  if (source == WeightSource::kRender) return "render";
+  if (source != WeightSource::kKeyModel) return WeightSourceName(source);
   return variant == KeyModelVariant::kLinear ? "linear key model" : "affine key model";
 }
 

@@ -9,20 +9,6 @@ namespace keyanim {
 
 namespace {
 
-// The estimator's weights for `keys`; the phase estimator reuses the gait
-// phase of `first` (it does not depend on the keys).
-Result<Eigen::MatrixXd> WeightsFor(const Eigen::MatrixXd& coords, const std::vector<int>& keys,
-                                   const WeightEstimatorOptions& options,
-                                   const WeightEstimate& first) {
-  if (first.used != WeightEstimator::kPhase) {
-    WeightEstimatorOptions o = options;
-    o.estimator = first.used;
-    KEYANIM_ASSIGN_OR_RETURN(WeightEstimate e, EstimateWeights(coords, keys, o));
-    return std::move(e.weights);
-  }
-  return PhaseInterpolationWeights(first.phase.phase, keys, options.phase);
-}
-
 // Distance of frame c to the nearest key: cyclic in the gait phase (cycles)
 // when the estimate has one, else in time as a fraction of the clip.
 double GapToKeys(int c, const std::vector<int>& keys, const WeightEstimate& first, int n) {
@@ -91,7 +77,7 @@ Result<AgreementKeySuggestion> SuggestKeyByAgreement(const Eigen::VectorXd& agre
       s.score[c] = s.doubt[c] * GapToKeys(c, keys, first, n);
     } else {
       with.back() = c;
-      Result<Eigen::MatrixXd> w = WeightsFor(coords, with, options.estimator, first);
+      Result<Eigen::MatrixXd> w = ReestimateWeights(coords, with, options.estimator, first);
       if (!w.ok()) continue;
       Eigen::VectorXd reach_c = w->col(static_cast<int>(keys.size())).cwiseMax(0.0).cwiseMin(1.0);
       reach_c[c] = 1.0;  // the key frame itself is reproduced exactly

@@ -5,30 +5,6 @@
 
 namespace keyanim {
 
-namespace {
-
-// The weights for `keys`: the phase estimator reuses the clip's phase (it
-// does not depend on the keys); the others are refitted.
-Result<Eigen::MatrixXd> Weights(const Eigen::MatrixXd& coords, const std::vector<int>& keys,
-                                const WeightEstimatorOptions& options,
-                                const WeightEstimate& first) {
-  if (first.used != WeightEstimator::kPhase) {
-    WeightEstimatorOptions o = options;
-    o.estimator = first.used;
-    KEYANIM_ASSIGN_OR_RETURN(WeightEstimate e, EstimateWeights(coords, keys, o));
-    return std::move(e.weights);
-  }
-  KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd w,
-                           PhaseInterpolationWeights(first.phase.phase, keys, options.phase));
-  for (size_t i = 0; i < keys.size(); ++i) {
-    w.row(keys[i]).setZero();
-    w(keys[i], static_cast<int>(i)) = 1.0;
-  }
-  return w;
-}
-
-}  // namespace
-
 Eigen::VectorXd BlendResiduals(const Eigen::MatrixXd& coords, const std::vector<int>& keys,
                                const Eigen::MatrixXd& weights) {
   Eigen::MatrixXd pk(keys.size(), coords.cols());
@@ -54,7 +30,7 @@ Result<NextKeySuggestion> SuggestNextKey(const Eigen::MatrixXd& coords,
   for (int c = 0; c < n; ++c) {
     if (std::find(keys.begin(), keys.end(), c) != keys.end()) continue;
     with.back() = c;
-    Result<Eigen::MatrixXd> w = Weights(coords, with, options.estimator, first);
+    Result<Eigen::MatrixXd> w = ReestimateWeights(coords, with, options.estimator, first);
     if (!w.ok()) continue;
     s.mean_residual_with[c] = BlendResiduals(coords, with, *w).mean();
     if (s.frame < 0 || s.mean_residual_with[c] < s.mean_residual_with[s.frame]) s.frame = c;

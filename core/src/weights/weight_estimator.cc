@@ -85,4 +85,23 @@ Result<WeightEstimate> EstimateWeights(const Eigen::MatrixXd& coords, const std:
   return out;
 }
 
+Result<Eigen::MatrixXd> ReestimateWeights(const Eigen::MatrixXd& coords,
+                                          const std::vector<int>& keys,
+                                          const WeightEstimatorOptions& options,
+                                          const WeightEstimate& estimate) {
+  if (estimate.used != WeightEstimator::kPhase) {
+    WeightEstimatorOptions o = options;
+    o.estimator = estimate.used;
+    KEYANIM_ASSIGN_OR_RETURN(WeightEstimate e, EstimateWeights(coords, keys, o));
+    return std::move(e.weights);
+  }
+  KEYANIM_ASSIGN_OR_RETURN(Eigen::MatrixXd w,
+                           PhaseInterpolationWeights(estimate.phase.phase, keys, options.phase));
+  for (size_t i = 0; i < keys.size(); ++i) {
+    w.row(keys[i]).setZero();
+    w(keys[i], static_cast<int>(i)) = 1.0;
+  }
+  return w;
+}
+
 }  // namespace keyanim

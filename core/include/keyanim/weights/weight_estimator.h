@@ -62,4 +62,13 @@ struct WeightEstimate {
 Result<WeightEstimate> EstimateWeights(const Eigen::MatrixXd& coords, const std::vector<int>& keys,
                                        const WeightEstimatorOptions& options = {});
 
+// The weights (n x K) of `estimate.used` for another key set `keys` of the
+// same clip (e.g. the keys plus a candidate): the phase estimator reuses
+// estimate.phase, which does not depend on the keys; the others are refitted
+// with `options`. Key rows exactly one-hot. Errors: EstimateWeights'.
+Result<Eigen::MatrixXd> ReestimateWeights(const Eigen::MatrixXd& coords,
+                                          const std::vector<int>& keys,
+                                          const WeightEstimatorOptions& options,
+                                          const WeightEstimate& estimate);
+
 }  // namespace keyanim
