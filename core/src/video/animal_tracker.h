@@ -1,4 +1,4 @@
-// Tracking one animal through a clip: a per-frame segmenter proposes a mask
+// Tracking one animal through a clip: a per-frame proposer gives a mask
 // inside a region around where the animal was, and the tracker keeps the
 // parts that belong to the animal it follows (the prompt on the first frame,
 // then the overlap with the previous mask moved by the optical flow), fills
@@ -21,15 +21,33 @@ struct Region {
   int x = 0, y = 0, width = 0, height = 0;
 };
 
-class FrameSegmenter {
+// What the tracker knows when it asks for one frame's mask. Null when not
+// known; every pointer outlives the call.
+struct ProposalContext {
+  // Where the animal is expected: the neighbour's kept mask moved by the
+  // optical flow. Null on the first frame tracked.
+  const Image* prior = nullptr;
+  // Set on the prompt's frame only.
+  const SilhouettePrompt* prompt = nullptr;
+  // The frame the prior was moved from, and the mask kept there.
+  const Image* neighbour_frame = nullptr;
+  const Image* neighbour_mask = nullptr;
+  // The first frame tracked (the prompt's) and the mask kept there: the
+  // animal's look as the user pointed it out, which later frames must not
+  // drift from.
+  const Image* anchor_frame = nullptr;
+  const Image* anchor_mask = nullptr;
+};
+
+// One frame's segmentation for the tracker (not the streaming methods'
+// FrameSegmenter of segmentation/frame_segmenter.h).
+class MaskProposer {
  public:
-  virtual ~FrameSegmenter() = default;
+  virtual ~MaskProposer() = default;
   // Proposes the foreground of `frame` (index `index`) inside `region`
-  // (0 outside it). `prior` is where the animal is expected (the previous
-  // mask moved by the flow, or the prompt's box filled), null when nothing
-  // is known. `prompt` is set on the prompt's frame only.
+  // (0 outside it), frame-sized, channels 1, 0 / 255.
   virtual Result<Image> Propose(const Image& frame, int index, const Region& region,
-                                const Image* prior, const SilhouettePrompt* prompt) = 0;
+                                const ProposalContext& context) = 0;
 };
 
 struct TrackedMask {
@@ -45,7 +63,7 @@ struct TrackParams {
 // Tracks forward from the prompt's frame (frame 0 without a prompt), then
 // backward to frame 0. One mask per frame, in frame order.
 Result<std::vector<TrackedMask>> TrackAnimal(const std::vector<Image>& frames,
-                                             FrameSegmenter& segmenter, const TrackParams& params,
+                                             MaskProposer& proposer, const TrackParams& params,
                                              const ProgressFn& progress);
 
 // The region a segmenter looks in around `mask`'s bounding box: the box grown

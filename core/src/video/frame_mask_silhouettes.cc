@@ -55,7 +55,7 @@ Result<std::vector<TrackedMask>> Track(const std::string& input, const Silhouett
   TrackParams params;
   params.prompt = o.prompt;
   params.max_hole_fraction = o.max_hole_fraction;
-  std::unique_ptr<FrameSegmenter> seg;
+  std::unique_ptr<MaskProposer> seg;
   if (learned) {
     const std::string cache_dir = !o.saliency_cache              ? ""
                                   : o.saliency_cache_dir.empty() ? KeyanimCacheDir()
@@ -63,9 +63,9 @@ Result<std::vector<TrackedMask>> Track(const std::string& input, const Silhouett
     KEYANIM_ASSIGN_OR_RETURN(SaliencyCache cache,
                              SaliencyCache::Open(cache_dir, input, model_path));
     const int size = o.learned_size > 0 ? o.learned_size : kDefaultLearnedSize;
-    seg = MakeLearnedSegmenter(model_path, o.num_threads, std::move(cache), size);
+    seg = MakeLearnedProposer(model_path, o.num_threads, std::move(cache), size);
   } else {
-    seg = MakeGrabCutSegmenter();
+    seg = MakeGrabCutProposer();
   }
   return TrackAnimal(frames, *seg, params, progress);
 }

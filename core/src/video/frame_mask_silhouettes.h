@@ -21,10 +21,11 @@ Result<Silhouettes> ExtractFromFrameMasks(const std::string& input,
                                           const SilhouetteOptions& options,
                                           const ProgressFn& progress);
 
-// The default model input's longer side for kLearned: ISNet was trained at
-// 1024 and its maps fall apart below (dog and goat crops at 512-768: the
-// animal no longer stands out): quality is kept over speed (5-10 s a frame
-// on 2 cores), and the saliency cache makes a second run instant.
-constexpr int kDefaultLearnedSize = 1024;
+// The default model input's longer side for kLearned on a box prompt's
+// region (the whole frame is searched at 1024, ISNet's training size): in a
+// crop around the box 512 keeps the animal's outline (horse jump: the seed it
+// gives takes frame 0 from 0.41 to 0.68 IoU) at ~0.6 s on 2 cores, a quarter
+// of 1024's cost.
+constexpr int kDefaultLearnedSize = 512;
 
 }  // namespace keyanim::internal

@@ -136,6 +136,18 @@ std::string EtaLabel(int done, int total, double elapsed) {
   return s;
 }
 
+// Around the expected mask, else around the prompt's box, else the frame.
+Region SearchRegion(const Image& frame, const ProposalContext& context) {
+  if (context.prior) return RegionAround(*context.prior, kGrow);
+  const SilhouettePrompt* prompt = context.prompt;
+  if (!prompt || prompt->kind != SilhouettePrompt::Kind::kBox)
+    return Region{0, 0, frame.width, frame.height};
+  Image box = Image::Zeros(frame.width, frame.height, 1);
+  View(box)(cv::Rect(prompt->x, prompt->y, prompt->width, prompt->height) &
+            cv::Rect(0, 0, box.width, box.height)) = 255;
+  return RegionAround(box, kGrow);
+}
+
 }  // namespace
 
 Region RegionAround(const Image& mask, double grow) {
@@ -149,7 +161,7 @@ Region RegionAround(const Image& mask, double grow) {
 }
 
 Result<std::vector<TrackedMask>> TrackAnimal(const std::vector<Image>& frames,
-                                             FrameSegmenter& segmenter, const TrackParams& params,
+                                             MaskProposer& proposer, const TrackParams& params,
                                              const ProgressFn& progress) {
   const int n = static_cast<int>(frames.size());
   if (n == 0) return FailedPrecondition("no frames to track");
@@ -166,19 +178,16 @@ Result<std::vector<TrackedMask>> TrackAnimal(const std::vector<Image>& frames,
     cv::Mat prior;
     if (from >= 0) prior = mover.Move(frames[from], frames[i], View(out[from].mask));
     const Image prior_image = prior.empty() ? Image() : FromMat(prior);
-    const SilhouettePrompt* prompt = k == 0 && !params.prompt.empty() ? &params.prompt : nullptr;
-    Region region{0, 0, frames[i].width, frames[i].height};
-    if (!prior.empty()) {
-      region = RegionAround(prior_image, kGrow);
-    } else if (prompt && prompt->kind == SilhouettePrompt::Kind::kBox) {
-      Image box = Image::Zeros(frames[i].width, frames[i].height, 1);
-      View(box)(cv::Rect(prompt->x, prompt->y, prompt->width, prompt->height) &
-                cv::Rect(0, 0, box.width, box.height)) = 255;
-      region = RegionAround(box, kGrow);
+    ProposalContext context;
+    context.prior = prior.empty() ? nullptr : &prior_image;
+    context.prompt = k == 0 && !params.prompt.empty() ? &params.prompt : nullptr;
+    if (from >= 0) {
+      context.neighbour_frame = &frames[from], context.neighbour_mask = &out[from].mask;
+      context.anchor_frame = &frames[start], context.anchor_mask = &out[start].mask;
     }
-    KEYANIM_ASSIGN_OR_RETURN(
-        Image proposal,
-        segmenter.Propose(frames[i], i, region, prior.empty() ? nullptr : &prior_image, prompt));
+    const SilhouettePrompt* prompt = context.prompt;
+    KEYANIM_ASSIGN_OR_RETURN(Image proposal,
+                             proposer.Propose(frames[i], i, SearchRegion(frames[i], context), context));
     cv::Mat mask = Select(View(proposal), prior.empty() ? nullptr : &prior, prompt);
     FillSmallHoles(&mask, params.max_hole_fraction);
     double confidence = 1;

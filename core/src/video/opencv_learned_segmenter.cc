@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "grabcut.h"
 #include "opencv_image.h"
 #include "segmenters.h"
 
@@ -9,7 +10,7 @@ namespace keyanim::internal {
 namespace {
 
 constexpr int kSearchSize = 1024;
-constexpr double kMinThreshold = 42, kMaxThreshold = 128, kOnPrior = 0.4;
+constexpr double kMinThreshold = 42, kMaxThreshold = 128;
 
 // The model's input for a w x h region: the longer side `size`, the shorter
 // in proportion, both rounded to multiples of 64 (the graph's coarsest
@@ -20,21 +21,45 @@ cv::Size InputSize(int w, int h, int size) {
                 : cv::Size(round64(static_cast<double>(size) * w / h), size);
 }
 
-class LearnedSegmenter : public FrameSegmenter {
+// The model where nothing is known yet (the prompt's frame, or frame 0),
+// GrabCut afterwards. The model finds the animal, or sharpens the user's
+// box, once; following it is the kept colours' job: per-frame saliency
+// dropped a weakly salient animal (the DAVIS dog: 0.3-0.5 of the range) in
+// one frame and took a brighter object in the next, and costs 1-6 s a frame.
+class LearnedProposer : public MaskProposer {
  public:
-  LearnedSegmenter(std::string model_path, int threads, SaliencyCache cache, int size)
+  LearnedProposer(std::string model_path, int threads, SaliencyCache cache, int size)
       : model_path_(std::move(model_path)),
         threads_(threads),
         cache_(std::move(cache)),
         size_(size) {}
 
-  Result<Image> Propose(const Image& frame, int index, const Region& region, const Image* prior,
-                        const SilhouettePrompt*) override {
-    // Where nothing is known yet the model sees the whole frame, and only at
-    // its training size does it find a small or camouflaged animal there
-    // (goat frame 0: nothing above half range at 512, the goat at 1024).
-    const bool whole = !prior && region.width == frame.width && region.height == frame.height;
-    const cv::Size in = InputSize(region.width, region.height, whole ? kSearchSize : size_);
+  Result<Image> Propose(const Image& frame, int index, const Region& region,
+                        const ProposalContext& context) override {
+    if (context.prior) return GrabCutFromPrior(frame, region, context);
+    // With nothing to go on the model sees the whole frame, and only at its
+    // training size does it find a small or camouflaged animal there (goat
+    // frame 0: nothing above half range at 512, the goat at 1024).
+    const bool whole = region.width == frame.width && region.height == frame.height;
+    KEYANIM_ASSIGN_OR_RETURN(Image map,
+                             Saliency(frame, index, region, whole ? kSearchSize : size_));
+    if (context.prompt) return GrabCutFromPrompt(frame, region, *context.prompt, &map);
+    Image out = Image::Zeros(frame.width, frame.height, 1);
+    // The map's two modes split by Otsu's threshold, kept between a sixth and
+    // half the range: min-max normalisation puts a few confident pixels (an
+    // eye, a paw) at the top and the body of a less salient animal below half.
+    cv::Mat fg;
+    const double t = std::clamp(cv::threshold(View(map), fg, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU),
+                                kMinThreshold, kMaxThreshold);
+    fg = View(map) >= t;
+    fg.copyTo(View(out)(cv::Rect(region.x, region.y, region.width, region.height)));
+    return out;
+  }
+
+ private:
+  // The region's saliency, region-sized, from the cache or the model.
+  Result<Image> Saliency(const Image& frame, int index, const Region& region, int size) {
+    const cv::Size in = InputSize(region.width, region.height, size);
     const SaliencyKey key{index,         region.x, region.y, region.width,
                           region.height, in.width, in.height};
     const cv::Rect r(region.x, region.y, region.width, region.height);
@@ -49,23 +74,11 @@ class LearnedSegmenter : public FrameSegmenter {
       cache_.Store(key, m);
       map = std::move(m);
     }
-    Image out = Image::Zeros(frame.width, frame.height, 1);
     cv::Mat up;
-    cv::resize(View(*map), up, cv::Size(region.width, region.height), 0, 0, cv::INTER_LINEAR);
-    // The map's two modes split by Otsu's threshold, kept between a sixth and
-    // half the range: min-max normalisation puts a few confident pixels (an
-    // eye, a paw) at the top and the body of a less salient animal (the dog:
-    // 0.3-0.5) below half. Where the animal is expected, 40 % of that.
-    cv::Mat fg;
-    const double t = std::clamp(cv::threshold(up, fg, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU),
-                                kMinThreshold, kMaxThreshold);
-    fg = up >= t;
-    if (prior) fg |= (up >= kOnPrior * t) & View(*prior)(r);
-    fg.copyTo(View(out)(cv::Rect(region.x, region.y, region.width, region.height)));
-    return out;
+    cv::resize(View(*map), up, r.size(), 0, 0, cv::INTER_LINEAR);
+    return FromMat(up);
   }
 
- private:
   std::string model_path_;
   int threads_;
   std::unique_ptr<SaliencyModel> model_;
@@ -75,9 +88,9 @@ class LearnedSegmenter : public FrameSegmenter {
 
 }  // namespace
 
-std::unique_ptr<FrameSegmenter> MakeLearnedSegmenter(const std::string& model_path, int threads,
+std::unique_ptr<MaskProposer> MakeLearnedProposer(const std::string& model_path, int threads,
                                                      SaliencyCache cache, int size) {
-  return std::make_unique<LearnedSegmenter>(model_path, threads, std::move(cache), size);
+  return std::make_unique<LearnedProposer>(model_path, threads, std::move(cache), size);
 }
 
 }  // namespace keyanim::internal

@@ -1,4 +1,4 @@
-// The per-frame segmenters TrackAnimal drives (animal_tracker.h).
+// The per-frame proposers TrackAnimal drives (animal_tracker.h).
 #pragma once
 
 #include <memory>
@@ -10,17 +10,18 @@
 
 namespace keyanim::internal {
 
-// Learned saliency thresholded at half its range (a fifth on the prior),
-// inside the region: the region (resized so that its longer side is `size`,
-// a multiple of 64) is what the model sees. Maps come from `cache` when it
+// Learned saliency where nothing is known yet, GrabCut (grabcut.h) once the
+// tracker has a prior. On the prompt's frame the model sees the region around
+// the box (resized so that its longer side is `size`, a multiple of 64) and
+// its map sharpens GrabCut's seed; without a prompt it sees the whole frame at
+// 1024 and its map, thresholded between a sixth and half its range, is the
+// first mask. Maps come from `cache` when it
 // has them; the model (SaliencyModel::Load(model_path, threads)) is read on
 // the first map the cache lacks, and its errors are Propose's.
-std::unique_ptr<FrameSegmenter> MakeLearnedSegmenter(const std::string& model_path, int threads,
+std::unique_ptr<MaskProposer> MakeLearnedProposer(const std::string& model_path, int threads,
                                                      SaliencyCache cache, int size);
 
-// GrabCut in the region (at most 400 px on its longer side), its colour
-// models seeded by the prior (sure animal well inside it, sure background
-// well outside) or, on the prompt's frame, by the prompt's box or point.
-std::unique_ptr<FrameSegmenter> MakeGrabCutSegmenter();
+// GrabCut alone (grabcut.h): the prompt on its frame, the prior afterwards.
+std::unique_ptr<MaskProposer> MakeGrabCutProposer();
 
 }  // namespace keyanim::internal

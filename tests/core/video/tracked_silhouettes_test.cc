@@ -59,23 +59,45 @@ Result<Score> ScoreRun(const std::string& clip, SilhouetteOptions o, std::vector
   return s;
 }
 
+bool HaveModel() { return static_cast<bool>(std::ifstream(DefaultSaliencyModelPath())); }
+
 TEST(TrackedSilhouettes, GrabCutFollowsTheBoxOnARealClip) {
-  KEYANIM_REQUIRE_DATA("real/davis_horsejump-high/frames/0000.jpg");
+  KEYANIM_REQUIRE_DATA("real/davis_dog/frames/0000.jpg");
   SilhouetteOptions o;
   o.method = SilhouetteMethod::kGrabCut;
-  o.prompt = BoxOfTruth("davis_horsejump-high");
-  Result<Score> s = ScoreRun("davis_horsejump-high", o, nullptr);
+  o.prompt = BoxOfTruth("davis_dog");
+  Result<Score> s = ScoreRun("davis_dog", o, nullptr);
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_EQ(s->frames, kFrames);
-  // Published classic (non-learned) methods on DAVIS 2016: 0.42-0.60. Here
-  // the box also holds a red hoarding that GrabCut's colour models take in.
-  EXPECT_GE(s->mean, 0.42);
+  // Published classic (non-learned) methods on DAVIS 2016: 0.42-0.60 over
+  // its 50 clips; a brown dog on dry grass, well apart from its background
+  // in colour, is an easy one for GrabCut: the colours kept from the box's
+  // frame must hold it there.
+  EXPECT_GE(s->mean, 0.72);
+  EXPECT_GE(s->worst, 0.6);
+}
+
+TEST(TrackedSilhouettes, LearnedSeedKeepsTheTreesOutOfTheHorse) {
+  KEYANIM_REQUIRE_DATA("real/davis_horsejump-high/frames/0000.jpg");
+  if (!HaveModel()) GTEST_SKIP() << DefaultSaliencyModelPath() << " absent: run scripts/setup_learned.sh";
+  SilhouetteOptions o;
+  o.prompt = BoxOfTruth("davis_horsejump-high");
+  o.saliency_cache = false;
+  o.method = SilhouetteMethod::kGrabCut;
+  Result<Score> alone = ScoreRun("davis_horsejump-high", o, nullptr);
+  o.method = SilhouetteMethod::kLearned;
+  Result<Score> learned = ScoreRun("davis_horsejump-high", o, nullptr);
+  ASSERT_TRUE(alone.ok() && learned.ok());
+  // The rider's box holds a dark tree line that GrabCut's colour models take
+  // for the horse; the model's map marks it not salient. With it the horse
+  // and rider are found about as well as GrabCut finds the easy dog.
+  EXPECT_GE(learned->mean, 0.65);
+  EXPECT_GE(learned->mean, alone->mean + 0.1);
 }
 
 TEST(TrackedSilhouettes, LearnedFollowsTheBoxAndCachesItsMaps) {
   KEYANIM_REQUIRE_DATA("real/davis_dog/frames/0000.jpg");
-  if (!std::ifstream(DefaultSaliencyModelPath()))
-    GTEST_SKIP() << DefaultSaliencyModelPath() << " absent: run scripts/setup_learned.sh";
+  if (!HaveModel()) GTEST_SKIP() << DefaultSaliencyModelPath() << " absent: run scripts/setup_learned.sh";
   SilhouetteOptions o;
   o.method = SilhouetteMethod::kLearned;
   o.prompt = BoxOfTruth("davis_dog");
@@ -84,15 +106,15 @@ TEST(TrackedSilhouettes, LearnedFollowsTheBoxAndCachesItsMaps) {
   Result<Score> s = ScoreRun("davis_dog", o, &first);
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_EQ(s->frames, kFrames);
-  // Without a prompt the model takes something else on this clip (IoU 0.06);
-  // the box must hold it on the dog. (Measured: 0.54 on these frames; the 0.85
-  // a real clip should reach is not met by this method yet.)
-  EXPECT_GE(s->mean, 0.45);
-  // The second run reads every map from the cache and gives the same masks.
+  // The model barely sees this dog (without a prompt it takes something
+  // else: IoU 0.06), so its map must not undo the box: as GrabCut alone.
+  EXPECT_GE(s->mean, 0.72);
+  // The model runs on the prompt's frame only; the second run reads that map
+  // from the cache and gives the same masks.
   int cached = 0;
   for (const auto& e : fs::recursive_directory_iterator(o.saliency_cache_dir))
     cached += e.is_regular_file();
-  EXPECT_EQ(cached, kFrames);
+  EXPECT_EQ(cached, 1);
   ASSERT_TRUE(ScoreRun("davis_dog", o, &second).ok());
   ASSERT_EQ(second.size(), first.size());
   for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(second[i].data, first[i].data) << i;

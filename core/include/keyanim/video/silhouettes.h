@@ -98,9 +98,10 @@ struct SilhouetteOptions {
   // whose non-zero indices are the animal, or an alpha channel) instead of
   // segmenting; the method is then ignored.
   std::string masks_dir;
-  // kLearned: the ONNX model ("" = DefaultSaliencyModelPath()) and its input's
-  // longer side in pixels (a multiple of 64, 64..1024; 0 = the default, 1024: below it the
-  // model loses the animal).
+  // kLearned: the ONNX model ("" = DefaultSaliencyModelPath()) and its
+  // input's longer side in pixels for a box prompt's region (a multiple of
+  // 64, 64..1024; 0 = the default, 512). Without a box the model searches
+  // the whole frame at 1024.
   std::string model_path;
   int learned_size = 0;
   // kLearned: keep per-frame saliency between runs, in saliency_cache_dir
