@@ -1,5 +1,6 @@
-// Per-frame saliency maps kept between runs: the learned model costs about a
-// second a frame, the cache a few milliseconds. Entries are keyed by the
+// Saliency maps kept between runs: the learned model costs 0.6 s (a box's
+// region at 512) to 5 s (a whole frame at 1024) a map on 2 cores, the cache a
+// few milliseconds. Entries are keyed by the
 // video's content (not its name or date), the model file and where on the
 // frame the model looked, so a second run of the same job is served entirely
 // from the cache and any change recomputes.

@@ -61,7 +61,8 @@ auto SegmentationHintFlags(app::SegmentationHints O::*hints) {
         .Flag("model", hints, &H::model,
               "Learned model (default: the one scripts/setup_learned.sh caches)")
         .Flag("learned-size", hints, &H::learned_size,
-              "Learned model input's longer side, a multiple of 64 (0: default)", kShowDefault);
+              "Learned model input's longer side on a --box region, a multiple of 64 (0: 512)",
+              kShowDefault);
   };
 }
 

@@ -104,7 +104,7 @@ struct SilhouetteOptions {
   // the whole frame at 1024.
   std::string model_path;
   int learned_size = 0;
-  // kLearned: keep per-frame saliency between runs, in saliency_cache_dir
+  // kLearned: keep the saliency maps between runs, in saliency_cache_dir
   // ("" = KeyanimCacheDir()).
   bool saliency_cache = true;
   std::string saliency_cache_dir;
