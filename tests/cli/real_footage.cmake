@@ -25,3 +25,16 @@ add_test(NAME cli.run.bad_box
           "-DEXPECT=run: --box '1,2,3': expected X,Y,W,H"
           -DNEVER=${_real_out}/never
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scripts/expect_error.cmake)
+# Method auto on real footage: the pan's masks spread over the whole frame
+# (mask_spread.h). Without the learned model it says so and what to do, and
+# warns on the frames; with it, it switches to the model (skipped where the
+# model is not installed).
+add_test(NAME cli.silhouettes.real.spread_without_model
+  COMMAND sh -c "test -f ${_real}/davis_goat/clip.mp4 || { echo 'no shared data: skipped'; exit 77; }; rm -rf ${_real_out}/spread && ${KEYANIM_EXE} silhouettes ${_real}/davis_goat/clip.mp4 --out ${_real_out}/spread --model ${_real_out}/no_model.onnx")
+set_tests_properties(cli.silhouettes.real.spread_without_model PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "auto picked pan: the camera moves [^\n]*; its masks spread over the frame \\(median confidence 0\\.[0-9]+\\): give a --box, or install the learned model \\(scripts/setup_learned\\.sh\\)\nsilhouettes: warning: low confidence on [0-9]+ frames")
+add_test(NAME cli.silhouettes.real.spread_to_learned
+  COMMAND sh -c "m=\${XDG_CACHE_HOME:-\$HOME/.cache}/keyanim/isnet_medium_fp32.onnx; test -f \$m || { echo \"\$m absent: run scripts/setup_learned.sh; skipped\"; exit 77; }; test -f ${_real}/davis_horsejump-high/clip.mp4 || { echo 'no shared data: skipped'; exit 77; }; rm -rf ${_real_out}/spread_learned && ${KEYANIM_EXE} silhouettes ${_real}/davis_horsejump-high/clip.mp4 --out ${_real_out}/spread_learned --truth ${_real}/davis_horsejump-high/masks")
+# Measured 0.68 mean IoU (pan: 0.20): the regex asks for at least 0.5.
+set_tests_properties(cli.silhouettes.real.spread_to_learned PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "auto picked learned: [^\n]*its masks spread over the frame [^\n]*: the learned model instead.*mean IoU 0\\.[5-9][0-9]* over 50 frames")

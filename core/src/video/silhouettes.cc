@@ -6,9 +6,11 @@
 #include "keyanim/video/silhouettes.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <optional>
 #include <system_error>
 #include <utility>
 
@@ -16,10 +18,13 @@
 #include "crop_size.h"
 #include "frame_mask_silhouettes.h"
 #include "in_place_animal.h"
+#include "mask_spread.h"
+#include "video/mask/run_length_mask.h"
 #include "keyanim/base/file_util.h"
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/segmentation.h"
 #include "video/frame_prefetch.h"
+#include "video/saliency_model.h"
 #include "video/scan_pass.h"
 #include "video/segment_pass.h"
 #include "video/segmentation/color_segmentation.h"
@@ -154,6 +159,34 @@ Result<Silhouettes> ExtractInPlace(const std::string& input, const SilhouetteOpt
   return s;
 }
 
+// Method auto, when most of `s`'s masks spread over the frame
+// (mask_spread.h): the learned model's silhouettes, which need no clean
+// background, where it is installed; otherwise nothing, and s's reason says
+// what to do.
+Result<std::optional<Silhouettes>> SpreadFallback(const std::string& input,
+                                                  const SilhouetteOptions& options, Silhouettes* s,
+                                                  const ProgressFn& progress) {
+  const double median = internal::MedianConfidence(*s);
+  if (median >= internal::kLowSpreadConfidence) return std::optional<Silhouettes>();
+  char spread[96];
+  std::snprintf(spread, sizeof(spread), "; its masks spread over the frame (median confidence %.2f)",
+                median);
+  const std::string model =
+      options.model_path.empty() ? DefaultSaliencyModelPath() : options.model_path;
+  std::error_code ec;
+  if (!fs::is_regular_file(model, ec)) {
+    s->method_reason += std::string(spread) +
+                        ": give a --box, or install the learned model (scripts/setup_learned.sh)";
+    return std::optional<Silhouettes>();
+  }
+  SilhouetteOptions learned = options;
+  learned.method = SilhouetteMethod::kLearned;
+  KEYANIM_ASSIGN_OR_RETURN(Silhouettes l, internal::ExtractFromFrameMasks(input, learned, progress));
+  internal::RateSpread(&l);
+  l.method_reason = s->method_reason + spread + ": the learned model instead";
+  return std::optional<Silhouettes>(std::move(l));
+}
+
 // Every frame's silhouette: its box mask cropped around its centroid at the
 // clip's crop size, on `lanes` threads. Frees the box masks.
 void CropAll(std::vector<internal::BoxMask>* boxes, int lanes, Silhouettes* s) {
@@ -257,12 +290,32 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
                            p},
                           0.0, progress);
   }
+  // Method auto may drop this attempt for the learned model's
+  // (SpreadFallback): its masks wait, run-length encoded, for the decision.
+  const bool automatic = options.method == SilhouetteMethod::kAuto;
+  SilhouetteOptions attempt = options;
+  std::vector<std::pair<int, internal::RunLengthMask>> held;
+  if (automatic && options.on_mask)
+    attempt.on_mask = [&held](int i, const Image& mask) {
+      held.emplace_back(i, internal::RunLengthMask::Encode(mask));
+      return Status::Ok();
+    };
   Silhouettes s;
   InPlaceRoute route;
-  KEYANIM_RETURN_IF_ERROR(ExtractClassic(input, options, progress, &s, &route));
-  if (!route.box.empty()) return ExtractInPlace(input, options, route, 0.4, progress);
-  internal::ReportProgress(progress, 1.0, "silhouettes");
-  KEYANIM_RETURN_IF_ERROR(s.Validate());
+  KEYANIM_RETURN_IF_ERROR(ExtractClassic(input, attempt, progress, &s, &route));
+  if (!route.box.empty()) {
+    KEYANIM_ASSIGN_OR_RETURN(s, ExtractInPlace(input, attempt, route, 0.4, progress));
+  } else {
+    internal::ReportProgress(progress, 1.0, "silhouettes");
+    KEYANIM_RETURN_IF_ERROR(s.Validate());
+  }
+  internal::RateSpread(&s);
+  if (!automatic) return s;
+  KEYANIM_ASSIGN_OR_RETURN(std::optional<Silhouettes> learned,
+                           SpreadFallback(input, options, &s, progress));
+  if (learned) return std::move(*learned);
+  if (options.on_mask)
+    for (const auto& [i, mask] : held) KEYANIM_RETURN_IF_ERROR(options.on_mask(i, mask.Decode()));
   return s;
 }
 
