@@ -20,14 +20,28 @@ namespace keyanim::internal {
 Image GrabCutFromPrompt(const Image& frame, const Region& region, const SilhouettePrompt& prompt,
                         const Image* saliency);
 
+// Where a tracked frame's animal colours come from.
+enum class AnimalModel {
+  // Re-learnt with the background's from the seed, GrabCut's own way: the
+  // colour models follow the animal as its look changes, but learn from the
+  // band of uncertain pixels around the prior too.
+  kRelearnt,
+  // Learned from the masks kept on the anchor and the neighbour frames and
+  // held fixed (the background's still learned from the frame, which a
+  // panning camera renews), so the band cannot teach the animal model the
+  // background's colours. Worth it when the anchor's mask is trustworthy: the
+  // learned model's seed on DAVIS horsejump-high, 0.53 -> 0.75 mean IoU,
+  // where GrabCut's re-learning drifts onto the trees. From a box alone the
+  // anchor's mask carries its own errors, which freezing keeps: a low-contrast
+  // wolf render, 0.92 re-learnt -> 0.84 kept.
+  kKeptColours,
+};
+
 // A tracked frame: seeded by context.prior (sure animal well inside it, sure
-// background well outside). The animal's colour model is learned from the
-// masks kept on the anchor and the neighbour frames and held fixed, so the
-// band of uncertain pixels cannot teach it the background's colours (the
-// drift that lost the horse of DAVIS horsejump-high within 50 frames); the
-// background's is learned from the frame itself, which a panning camera
-// renews. Falls back to re-learning both from the seed when the context has
-// no kept masks. context.prior must be set.
-Image GrabCutFromPrior(const Image& frame, const Region& region, const ProposalContext& context);
+// background well outside), the animal's colours from `model` (kKeptColours
+// falls back to kRelearnt when the context has no kept masks).
+// context.prior must be set.
+Image GrabCutFromPrior(const Image& frame, const Region& region, const ProposalContext& context,
+                       AnimalModel model);
 
 }  // namespace keyanim::internal

@@ -131,7 +131,7 @@ class GrabCutProposer : public MaskProposer {
     if (context.prompt) return GrabCutFromPrompt(frame, region, *context.prompt, nullptr);
     if (!context.prior)
       return FailedPrecondition("grabcut: needs a prompt (--box or --point) to start");
-    return GrabCutFromPrior(frame, region, context);
+    return GrabCutFromPrior(frame, region, context, AnimalModel::kRelearnt);
   }
 };
 
@@ -178,14 +178,16 @@ Image GrabCutFromPrompt(const Image& frame, const Region& region, const Silhouet
   return ToFrame(votes > kVotes / 2, frame, r);
 }
 
-Image GrabCutFromPrior(const Image& frame, const Region& region, const ProposalContext& context) {
+Image GrabCutFromPrior(const Image& frame, const Region& region, const ProposalContext& context,
+                       AnimalModel model) {
   const cv::Rect r(region.x, region.y, region.width, region.height);
   const double s = ScaleFor(r);
   const cv::Mat img = Scaled(View(frame), r, s, cv::INTER_AREA);
   cv::Mat seed = SeedFromPrior(Scaled(View(*context.prior), r, s, cv::INTER_NEAREST));
   if (!Seedable(seed)) return ToFrame(AnimalOf(seed), frame, r);
   cv::Mat bgd, fgd;
-  const cv::Mat animal = AnimalColours(context);
+  const cv::Mat animal =
+      model == AnimalModel::kKeptColours ? AnimalColours(context) : cv::Mat();
   if (animal.empty()) {
     GrabCut(img, seed, bgd, fgd, kIterations, cv::GC_INIT_WITH_MASK);
   } else {

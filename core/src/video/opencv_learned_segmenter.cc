@@ -36,7 +36,7 @@ class LearnedProposer : public MaskProposer {
 
   Result<Image> Propose(const Image& frame, int index, const Region& region,
                         const ProposalContext& context) override {
-    if (context.prior) return GrabCutFromPrior(frame, region, context);
+    if (context.prior) return GrabCutFromPrior(frame, region, context, AnimalModel::kKeptColours);
     // With nothing to go on the model sees the whole frame, and only at its
     // training size does it find a small or camouflaged animal there (goat
     // frame 0: nothing above half range at 512, the goat at 1024).
