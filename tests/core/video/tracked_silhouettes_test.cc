@@ -71,8 +71,7 @@ TEST(TrackedSilhouettes, GrabCutFollowsTheBoxOnARealClip) {
   EXPECT_EQ(s->frames, kFrames);
   // Published classic (non-learned) methods on DAVIS 2016: 0.42-0.60 over
   // its 50 clips; a brown dog on dry grass, well apart from its background
-  // in colour, is an easy one for GrabCut: the colours kept from the box's
-  // frame must hold it there.
+  // in colour, is an easy one for GrabCut: the track must hold it there.
   EXPECT_GE(s->mean, 0.72);
   EXPECT_GE(s->worst, 0.6);
 }
