@@ -82,7 +82,9 @@ std::string TenParametersJson(const Prediction& p, const KeyPoses& keys, const S
   j["frames"] = p.weights.rows();
   j["pelvis_joint"] = skeleton.names[p.layout.pelvis];
   j["key_frames"] = keys.key_frames;
-  j["key_condition_number"] = condition;
+  // cond(Q_K) belongs to the key model's regression; the other estimators
+  // have none to report (their fit passes 0).
+  j["key_condition_number"] = condition > 0 ? nlohmann::json(condition) : nlohmann::json(nullptr);
   j["key_poses_source"] = provenance.key_poses_source;
   j["columns"] = {"tx", "ty", "tz", "rx_deg", "ry_deg", "rz_deg"};
   for (int k : keys.key_frames) j["columns"].push_back("w_key" + std::to_string(k));

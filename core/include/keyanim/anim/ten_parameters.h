@@ -57,7 +57,8 @@ struct TenParametersProvenance {
 
 // The text of OUT.params.json ("keyanim.params", version 1, one space
 // indent, no final newline) for `prediction` over `keys` on `skeleton`;
-// `condition` is the key set's condition number.
+// `condition` is the key set's condition number cond(Q_K) for the key model
+// (written as null when <= 0: the other estimators have none).
 std::string TenParametersJson(const Prediction& prediction, const KeyPoses& keys,
                               const Skeleton& skeleton, const TenParametersProvenance& provenance,
                               double condition);
