@@ -32,22 +32,35 @@ FrameRows::FrameRows(const uint8_t* data, Eigen::Index frames, Eigen::Index pixe
 FrameRows FrameRows::Pixels(const std::vector<Eigen::Index>& pixels) const {
   FrameRows view = *this;
   view.pixels_.clear();
-  for (Eigen::Index k : pixels)
-    view.pixels_.push_back(pixels_.empty() ? k : pixels_[static_cast<size_t>(k)]);
+  view.runs_.clear();
+  for (Eigen::Index k : pixels) {
+    const Eigen::Index in = pixels_.empty() ? k : pixels_[static_cast<size_t>(k)];
+    const Eigen::Index out = static_cast<Eigen::Index>(view.pixels_.size());
+    if (!view.runs_.empty() && view.runs_.back().in + view.runs_.back().length == in)
+      ++view.runs_.back().length;
+    else
+      view.runs_.push_back({out, in, 1});
+    view.pixels_.push_back(in);
+  }
   return view;
 }
 
 std::vector<Eigen::Index> FrameRows::VaryingPixels() const {
-  std::vector<Eigen::Index> varying;
-  for (Eigen::Index k = 0; k < cols(); ++k) {
-    const uint8_t first = At(0, k);
-    for (Eigen::Index i = 1; i < rows(); ++i) {
-      if (At(i, k) != first) {
-        varying.push_back(k);
-        break;
-      }
-    }
+  // Row by row against the first frame, so the bytes are read in order (a
+  // pixel's column, one byte a frame, is one cache line a frame).
+  const Eigen::Index p = cols();
+  std::vector<uint8_t> differs(static_cast<size_t>(p), 0), first(static_cast<size_t>(p));
+  for (Eigen::Index k = 0; k < p; ++k) first[static_cast<size_t>(k)] = At(0, k);
+  for (Eigen::Index i = 1; i < rows(); ++i) {
+    const uint8_t* in = rows_[static_cast<size_t>(i)];
+    ForEachRun([&](Eigen::Index o, Eigen::Index from, Eigen::Index length) {
+      for (Eigen::Index k = 0; k < length; ++k)
+        differs[static_cast<size_t>(o + k)] |= in[from + k] != first[static_cast<size_t>(o + k)];
+    });
   }
+  std::vector<Eigen::Index> varying;
+  for (Eigen::Index k = 0; k < p; ++k)
+    if (differs[static_cast<size_t>(k)]) varying.push_back(k);
   return varying;
 }
 
@@ -58,11 +71,21 @@ void FrameRows::ToBlock(Eigen::Index begin, Eigen::Index count, Block* block) co
   for (Eigen::Index r = 0; r < count; ++r) {
     const uint8_t* in = rows_[static_cast<size_t>(begin + r)];
     double* out = block->data() + r * p;
-    if (pixels_.empty()) {
-      for (Eigen::Index k = 0; k < p; ++k) out[k] = scale[in[k]];
-    } else {
-      for (Eigen::Index k = 0; k < p; ++k) out[k] = scale[in[pixels_[static_cast<size_t>(k)]]];
-    }
+    ForEachRun([&](Eigen::Index o, Eigen::Index i, Eigen::Index length) {
+      for (Eigen::Index k = 0; k < length; ++k) out[o + k] = scale[in[i + k]];
+    });
+  }
+}
+
+void FrameRows::ToByteBlock(Eigen::Index begin, Eigen::Index count, Block* block) const {
+  const Eigen::Index p = cols();
+  block->resize(count, p);
+  for (Eigen::Index r = 0; r < count; ++r) {
+    const uint8_t* in = rows_[static_cast<size_t>(begin + r)];
+    double* out = block->data() + r * p;
+    ForEachRun([&](Eigen::Index o, Eigen::Index i, Eigen::Index length) {
+      for (Eigen::Index k = 0; k < length; ++k) out[o + k] = in[i + k];
+    });
   }
 }
 

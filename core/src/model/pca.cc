@@ -91,16 +91,37 @@ class MatrixRows {
   const Eigen::MatrixXd& x_;
 };
 
+// The blocks the Lanczos product reads, in units where X = B / unit. The
+// double matrix: itself, one block, unit 1. 8-bit frames: their byte values
+// (unit 255: the conversion is exact and vectorises, 1 / 255² is applied once
+// a product) in blocks of a few rows, small enough to stay in the cache
+// between the product's two uses of a block: a product then reads each byte
+// once, where blocks of 256 rows of doubles (9.4 MB, more than the cache)
+// were written and read twice, with a table look-up a pixel (half the time).
+struct OpUnits {
+  template <class F>
+  static void ForEachBlock(const MatrixRows& x, F&& f) {
+    x.ForEachBlock(f);
+  }
+  template <class F>
+  static void ForEachBlock(const FrameRows& x, F&& f) {
+    x.ForEachByteBlock(std::max<Eigen::Index>(1, kOpBlockBytes / (8 * x.cols())), f);
+  }
+  static double Unit(const MatrixRows&) { return 1.0; }
+  static double Unit(const FrameRows&) { return 255.0; }
+  static constexpr Eigen::Index kOpBlockBytes = 512 * 1024;
+};
+
 // y = A x for A = X_cᵀ X_c (p x p) or X_c X_cᵀ (n x n), whichever is smaller,
 // X_c = X − 1 μᵀ applied on the fly (no centred copy of X). Source (MatrixRows
-// or FrameRows) hands X over a block of rows at a time: y accumulates the
-// blocks' products, so no n x p matrix is needed.
+// or FrameRows) hands X over a block of rows at a time (OpUnits): y
+// accumulates the blocks' products, so no n x p matrix is needed.
 template <class Source>
 class CentredGramOp {
  public:
   using Scalar = double;
   CentredGramOp(const Source& x, const Eigen::VectorXd& mean)
-      : x_(x), mean_(mean), pixel_side_(x.cols() <= x.rows()) {}
+      : x_(x), unit_(OpUnits::Unit(x)), mean_(mean * unit_), pixel_side_(x.cols() <= x.rows()) {}
   Eigen::Index rows() const { return pixel_side_ ? x_.cols() : x_.rows(); }
   Eigen::Index cols() const { return rows(); }
   bool pixel_side() const { return pixel_side_; }
@@ -111,7 +132,7 @@ class CentredGramOp {
       const double mean_v = mean_.dot(v);
       double t_sum = 0.0;
       y.setZero();
-      x_.ForEachBlock([&](Eigen::Index, const auto& xb) {
+      OpUnits::ForEachBlock(x_, [&](Eigen::Index, const auto& xb) {
         t_.noalias() = xb * v;  // the block's rows of X_c v
         t_.array() -= mean_v;
         y.noalias() += xb.transpose() * t_;
@@ -120,20 +141,22 @@ class CentredGramOp {
       y -= mean_ * t_sum;
     } else {
       s_.setZero(x_.cols());
-      x_.ForEachBlock([&](Eigen::Index begin, const auto& xb) {
+      OpUnits::ForEachBlock(x_, [&](Eigen::Index begin, const auto& xb) {
         s_.noalias() += xb.transpose() * v.segment(begin, xb.rows());
       });
       s_ -= mean_ * v.sum();  // X_cᵀ v
-      x_.ForEachBlock([&](Eigen::Index begin, const auto& xb) {
+      OpUnits::ForEachBlock(x_, [&](Eigen::Index begin, const auto& xb) {
         y.segment(begin, xb.rows()).noalias() = xb * s_;
       });
       y.array() -= mean_.dot(s_);
     }
+    if (unit_ != 1.0) y /= unit_ * unit_;
   }
 
  private:
   const Source& x_;
-  const Eigen::VectorXd& mean_;
+  double unit_;
+  Eigen::VectorXd mean_;  // μ in the blocks' units
   bool pixel_side_;
   mutable Eigen::VectorXd t_, s_;
 };
@@ -179,35 +202,75 @@ void FillTrajectories(const Source& x, PcaResult* result) {
   result->trajectories.rowwise() -= (result->mean.transpose() * result->components);
 }
 
-// The leading eigenpairs only (implicitly restarted Lanczos, Spectra), enough
-// of them for the energy fraction: the total energy is the trace ‖X_c‖², so
-// the curve is exact for the pairs computed. result->mean must be set.
+// Spectra stops when every Ritz pair's residual ‖A u − θ u‖ is below
+// tol · |θ|; A being symmetric, an eigenvalue lies within the residual of θ,
+// so the eigenvalues are right to 1e-10 relative at worst (in practice to
+// ~residual² / gap: 1e-14 on 10k-frame clips against 1e-12) and the
+// components to ~1e-10 · λ / gap. The tighter 1e-12 cost a restart more
+// (123 products for a pan clip's 48 pairs, against 98).
+constexpr double kLanczosTolerance = 1e-10;
+
+// The leading nev eigenpairs of op (implicitly restarted Lanczos, Spectra):
+// values decreasing, vectors dim x nev. Lanczos needs nev < ncv ≤ dim.
+template <class Op>
+Status SolveLeading(Op& op, Eigen::Index nev, Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
+  const Eigen::Index ncv = std::min<Eigen::Index>(op.rows(), 2 * nev + 1);
+  Spectra::SymEigsSolver<Op> eigs(op, nev, ncv);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestAlge, 1000, kLanczosTolerance);
+  if (eigs.info() != Spectra::CompInfo::Successful)
+    return Internal("PCA: the partial eigen-decomposition did not converge");
+  *values = eigs.eigenvalues();
+  *vectors = eigs.eigenvectors();
+  return Status::Ok();
+}
+
+// Leading values above the rank tolerance.
+int Rank(const Eigen::VectorXd& values, const PcaOptions& options) {
+  int rank = 0;
+  while (rank < values.size() && values(rank) > options.rank_tolerance * values(0)) ++rank;
+  return rank;
+}
+
+// Whether the c leading values (of max_rank at most) answer the options: all
+// the non-degenerate ones, or enough for the energy fraction and min_components.
+bool Enough(const Eigen::VectorXd& values, Eigen::Index c, Eigen::Index max_rank, double total,
+            const PcaOptions& options) {
+  const int rank = Rank(values.head(c), options);
+  if (rank < c || c == max_rank) return true;
+  PcaResult r;
+  int nv = 0;
+  FillEnergy(values.head(rank), total, options, &r, &nv);
+  return r.energy_curve(nv - 1) >= options.energy_fraction - 1e-12 &&
+         options.min_components <= rank;
+}
+
+// The leading eigenpairs only, enough of them for the energy fraction: the
+// total energy is the trace ‖X_c‖², so the curve is exact for the pairs
+// computed. result->mean must be set. The pairs reported are the fewest of
+// kPartialComponents · 2^k (at most the rank) that are enough; the first solve
+// asks for twice kPartialComponents, which costs a Lanczos run of ~2 · 48
+// products where 24 pairs alone take ~63 and then the 48 another ~98 when 24
+// fall short (a pan clip: 36 components), and reports the 24 if they suffice.
 template <class Source>
 Status PartialPca(const Source& frames, const PcaOptions& options, PcaResult* result) {
   const Eigen::Index n = frames.rows();
   const double total = CentredSquaredNorm(frames, result->mean);
   if (!(total > 0.0)) return FailedPrecondition("PCA: all frames are identical (no variance)");
   CentredGramOp<Source> op(frames, result->mean);
-  // Lanczos needs nev < ncv ≤ dim.
   const Eigen::Index dim = op.rows(), max_rank = std::min<Eigen::Index>(dim - 1, n - 1);
   if (max_rank < 1) return FailedPrecondition("PCA: too few pixels for the partial solver");
-  for (Eigen::Index nev = std::min<Eigen::Index>(kPartialComponents, max_rank);;
-       nev = std::min(2 * nev, max_rank)) {
-    const Eigen::Index ncv = std::min<Eigen::Index>(dim, 2 * nev + 1);
-    Spectra::SymEigsSolver<CentredGramOp<Source>> eigs(op, nev, ncv);
-    eigs.init();
-    eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-12);
-    if (eigs.info() != Spectra::CompInfo::Successful)
-      return Internal("PCA: the partial eigen-decomposition did not converge");
-    const Eigen::VectorXd values = eigs.eigenvalues();  // decreasing
-    int rank = 0;
-    while (rank < values.size() && values(rank) > options.rank_tolerance * values(0)) ++rank;
+  const Eigen::Index first = std::min<Eigen::Index>(kPartialComponents, max_rank);
+  for (Eigen::Index nev = std::min(2 * first, max_rank);; nev = std::min(2 * nev, max_rank)) {
+    Eigen::VectorXd values;
+    Eigen::MatrixXd vectors;
+    KEYANIM_RETURN_IF_ERROR(SolveLeading(op, nev, &values, &vectors));
+    Eigen::Index c = first;
+    while (c < nev && !Enough(values, c, max_rank, total, options)) c = std::min(2 * c, max_rank);
+    if (!Enough(values, c, max_rank, total, options)) continue;
     int nv = 0;
-    FillEnergy(values.head(rank), total, options, result, &nv);
-    const bool energy_met = result->energy_curve(nv - 1) >= options.energy_fraction - 1e-12;
-    const bool all_found = rank < values.size() || nev == max_rank;
-    if (!all_found && (!energy_met || options.min_components > rank)) continue;
-    FillComponents(frames, op, eigs.eigenvectors(), nv, result);
+    FillEnergy(values.head(Rank(values.head(c), options)), total, options, result, &nv);
+    FillComponents(frames, op, vectors, nv, result);
     FillTrajectories(frames, result);
     return Status::Ok();
   }

@@ -44,6 +44,10 @@ class FrameRows {
 
   // Rows [begin, begin + count) scaled to [0, 1] into *block (resized to count x p).
   void ToBlock(Eigen::Index begin, Eigen::Index count, Block* block) const;
+  // The same rows as their byte values, 0 to 255 (exact doubles, not scaled):
+  // no division or table look-up, so the conversion vectorises. X = B / 255,
+  // and a caller can scale once per product instead of once per pixel.
+  void ToByteBlock(Eigen::Index begin, Eigen::Index count, Block* block) const;
   // Every row: n x p, the dense solver's input (8 n p bytes; for bounded clips).
   Eigen::MatrixXd ToMatrix() const;
   // The mean frame, p values in [0, 1], from exact integer sums of the bytes.
@@ -60,6 +64,18 @@ class FrameRows {
       f(begin, static_cast<const Block&>(block));
     }
   }
+  // The same with ToByteBlock's byte values, in blocks of at most rows_per_block
+  // (>= 1) rows: a block small enough for the cache can be used twice while it
+  // is there (the Lanczos product X_cᵀ (X_c v) reads each block twice).
+  template <class F>
+  void ForEachByteBlock(Eigen::Index rows_per_block, F&& f) const {
+    Block block;
+    for (Eigen::Index begin = 0; begin < rows(); begin += rows_per_block) {
+      const Eigen::Index count = std::min(rows_per_block, rows() - begin);
+      ToByteBlock(begin, count, &block);
+      f(begin, static_cast<const Block&>(block));
+    }
+  }
 
  private:
   // Byte k of row i's view: rows_[i][k] or rows_[i][pixels_[k]].
@@ -68,9 +84,25 @@ class FrameRows {
     return pixels_.empty() ? r[k] : r[pixels_[static_cast<size_t>(k)]];
   }
 
+  // Calls f(out_offset, in_offset, length) for the view's runs of consecutive
+  // pixels: a view's pixels are a silhouette's varying region, long runs along
+  // image rows, so a row is read as contiguous spans instead of one index a pixel.
+  template <class F>
+  void ForEachRun(F&& f) const {
+    if (pixels_.empty()) {
+      f(Eigen::Index{0}, Eigen::Index{0}, width_);
+      return;
+    }
+    for (const Run& run : runs_) f(run.out, run.in, run.length);
+  }
+
+  struct Run {
+    Eigen::Index out, in, length;
+  };
   std::vector<const uint8_t*> rows_;
   Eigen::Index width_ = 0;            // bytes a frame
   std::vector<Eigen::Index> pixels_;  // the view's pixels; empty: all width_ of them
+  std::vector<Run> runs_;             // pixels_ as runs of consecutive pixels
 };
 
 }  // namespace keyanim
