@@ -67,6 +67,29 @@ TEST(FrameRows, ReadsBytesOver255InBlocks) {
   EXPECT_LT((rows.Mean() - x.colwise().mean().transpose()).norm(), 1e-14);
 }
 
+// The Lanczos product's blocks: a view's bytes as exact values 0-255 (255 x
+// ToBlock's), in blocks of the rows asked for; the view's pixels read as runs
+// (here three: 1-3, 7, 9-10) in the view's order.
+TEST(FrameRows, ByteBlocksOfAViewAreItsBytes) {
+  const int n = 11, p = 12;
+  std::vector<uint8_t> bytes(static_cast<size_t>(n) * p);
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<uint8_t>((i * 37) % 256);
+  const FrameRows view = FrameRows(bytes.data(), n, p).Pixels({1, 2, 3, 7, 9, 10});
+  const Eigen::MatrixXd x = view.ToMatrix();
+  std::vector<Eigen::Index> counts;
+  view.ForEachByteBlock(4, [&](Eigen::Index begin, const FrameRows::Block& block) {
+    counts.push_back(block.rows());
+    ASSERT_EQ(block.cols(), 6);
+    for (Eigen::Index r = 0; r < block.rows(); ++r) {
+      const std::vector<int> pixels{1, 2, 3, 7, 9, 10};
+      for (int k = 0; k < 6; ++k)
+        EXPECT_EQ(block(r, k), bytes[static_cast<size_t>((begin + r) * p + pixels[k])]);
+    }
+    EXPECT_EQ(Eigen::MatrixXd(block / 255.0), x.middleRows(begin, block.rows()));
+  });
+  EXPECT_EQ(counts, (std::vector<Eigen::Index>{4, 4, 3}));
+}
+
 // The partial solver reading 8-bit rows block by block agrees with the same
 // solver on the n x p matrix of doubles, and both with the dense solver, on
 // both sides (pixels < frames: XᵀX; frames < pixels: X Xᵀ), over several blocks.

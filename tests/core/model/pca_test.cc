@@ -122,6 +122,38 @@ TEST(Pca, PartialSolverMatchesDense) {
   }
 }
 
+// The partial solver reports kPartialComponents pairs when they are enough
+// (it solves for more at once: the reported count is the fewest of 24, 48, ...
+// that suffice, whatever the solver asked for), more only when they are not;
+// each eigenvalue within 1e-10 relative of the dense solver's (the Lanczos
+// tolerance bounds the error at that), plus the dense solver's own rounding,
+// absolute: ~1e-16 of the largest eigenvalue per accumulated product.
+TEST(Pca, PartialSolverReportsTheFewestPairsThatSuffice) {
+  const Eigen::MatrixXd x = DecayingFrames(300, 120);
+  PcaOptions dense_opt, partial_opt;
+  dense_opt.solver = PcaSolver::kDense;
+  partial_opt.solver = PcaSolver::kPartial;
+  auto d = ComputePca(x, dense_opt);
+  ASSERT_TRUE(d.ok());
+  // Variances 2^-k: k components keep ~1 - 2^-k of the energy. 0.9 needs 4:
+  // the 24 are reported. 1 - 2^-30 needs 30: the 48-pair solve's, of which
+  // 34 are above the rank tolerance (2^-k > 1e-10 for k <= 33).
+  for (const auto& [fraction, reported] :
+       {std::pair{0.9, kPartialComponents}, std::pair{1 - std::pow(2.0, -30), 34}}) {
+    SCOPED_TRACE("energy " + std::to_string(fraction));
+    dense_opt.energy_fraction = partial_opt.energy_fraction = fraction;
+    auto r = ComputePca(x, partial_opt);
+    auto dk = ComputePca(x, dense_opt);
+    ASSERT_TRUE(r.ok() && dk.ok()) << r.status().message();
+    EXPECT_EQ(r->num_components(), dk->num_components());
+    ASSERT_EQ(r->eigenvalues.size(), reported);
+    for (int k = 0; k < r->eigenvalues.size(); ++k)
+      EXPECT_NEAR(r->eigenvalues(k), d->eigenvalues(k),
+                  1e-10 * d->eigenvalues(k) + 1e-14 * d->eigenvalues(0))
+          << k;
+  }
+}
+
 TEST(Fourier, KeepsTheTwoStrongestSinusoids) {
   const int n = 64;
   Eigen::MatrixXd x(n, 1), expected(n, 1);
