@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -308,6 +309,19 @@ Result<PcaResult> ComputePca(const Eigen::MatrixXd& frames, const PcaOptions& op
 
 namespace {
 
+// A view's bytes packed, n x q row-major: read ~100 times by Lanczos, where
+// the view's short runs (a fixed-camera silhouette's varying pixels, 45 % of
+// the crop) would bring in every cache line of every frame each time.
+std::vector<uint8_t> PackedBytes(const FrameRows& view) {
+  const Eigen::Index q = view.cols();
+  std::vector<uint8_t> packed(static_cast<size_t>(view.rows() * q));
+  view.ForEachByteBlock(kFrameBlockRows, [&](Eigen::Index begin, const FrameRows::Block& b) {
+    for (Eigen::Index i = 0; i < b.size(); ++i)
+      packed[static_cast<size_t>(begin * q + i)] = static_cast<uint8_t>(b.data()[i]);
+  });
+  return packed;
+}
+
 // The partial PCA of the pixels that vary only: a pixel equal in every frame
 // is 0 in X_c (its byte's mean is exactly its value), so it adds nothing to
 // X_cᵀ X_c and is 0 in every component. A silhouette crop's border is most of
@@ -316,7 +330,8 @@ namespace {
 // (the rank may be q): the caller then solves on every pixel.
 Result<bool> PartialPcaOfVarying(const FrameRows& frames, const std::vector<Eigen::Index>& varying,
                                  const PcaOptions& options, PcaResult* result) {
-  const FrameRows sub = frames.Pixels(varying);
+  const std::vector<uint8_t> packed = PackedBytes(frames.Pixels(varying));
+  const FrameRows sub(packed.data(), frames.rows(), static_cast<Eigen::Index>(varying.size()));
   PcaResult r;
   r.mean = sub.Mean();
   KEYANIM_RETURN_IF_ERROR(PartialPca(sub, options, &r));

@@ -9,7 +9,8 @@
 //    restarted Lanczos on XᵀX or X Xᵀ (the smaller), centring on the fly and
 //    reading X a block of rows at a time. Memory beyond the input:
 //    O(min(n, p) · components + n · components) doubles and, for a FrameRows
-//    input, one block of kFrameBlockRows x p doubles: no n x p matrix of
+//    input, one block of kFrameBlockRows x p doubles and the bytes of the
+//    pixels that vary, packed (n x q bytes, q ≤ p): no n x p matrix of
 //    doubles. The energy curve stays exact (the total is the trace ‖X‖²) but
 //    covers the computed eigenvalues only.
 #pragma once
@@ -23,7 +24,9 @@ namespace keyanim {
 
 // Clips up to this many frames get the dense solver; longer ones the partial one.
 constexpr int kDensePcaMaxFrames = 2000;
-// The partial solver's first try at the number of leading eigenpairs.
+// The partial solver reports the fewest of kPartialComponents · 2^k leading
+// eigenpairs (at most the rank) that meet the options; it solves for
+// 2 · kPartialComponents at once, one Lanczos run where 24 then 48 took two.
 constexpr int kPartialComponents = 24;
 
 // Which eigensolver: kAuto picks dense up to kDensePcaMaxFrames frames.
