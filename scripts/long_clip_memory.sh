@@ -12,8 +12,9 @@
 # outputs go to WORK_DIR (default: a fresh folder under /tmp). Past 2,000
 # frames analyze's PCA reads the 8-bit silhouettes a block of rows at a time
 # (core FrameRows), so its memory grows only by the silhouettes' bytes
-# (4,608 a frame), the frame names and the n x nv trajectories (raw and
-# filtered, 16 nv bytes a frame): ~155 MB at 10,000 frames, below the dense
+# (4,608 a frame), a packed copy of the bytes of the pixels that vary (q a
+# frame, q <= 4,608), the frame names and the n x nv trajectories (raw and
+# filtered, 16 nv bytes a frame): 167-183 MB at 10,000 frames, below the dense
 # path's ~190-210 MB at 1,000 (its n x p and n x n doubles are bounded by
 # the 2,000-frame cap).
 # Say the load (uptime) with any figure: the machine's cores are shared.

@@ -249,10 +249,10 @@ bool Enough(const Eigen::VectorXd& values, Eigen::Index c, Eigen::Index max_rank
 // The leading eigenpairs only, enough of them for the energy fraction: the
 // total energy is the trace ‖X_c‖², so the curve is exact for the pairs
 // computed. result->mean must be set. The pairs reported are the fewest of
-// kPartialComponents · 2^k (at most the rank) that are enough; the first solve
-// asks for twice kPartialComponents, which costs a Lanczos run of ~2 · 48
-// products where 24 pairs alone take ~63 and then the 48 another ~98 when 24
-// fall short (a pan clip: 36 components), and reports the 24 if they suffice.
+// kPartialComponents · 2^k (at most the rank) that are enough. The first
+// solve asks for twice kPartialComponents: ~100 products, where asking for 24
+// then 48 when 24 fall short (a pan clip: 36 components) took 63 + 98, and
+// the 24 are reported when they suffice (a fixed-camera clip: 63 before).
 template <class Source>
 Status PartialPca(const Source& frames, const PcaOptions& options, PcaResult* result) {
   const Eigen::Index n = frames.rows();
