@@ -39,6 +39,7 @@
 #include <exception>
 #include <functional>
 #include <map>
+#include <new>
 #include <set>
 #include <string>
 #include <vector>
@@ -46,6 +47,7 @@
 #include "assimp_internal.h"
 #include "keyanim/exporter/format.h"
 #include "keyanim/exporter/rig_import.h"
+#include "rig_wire.h"
 
 namespace keyanim {
 namespace ai = assimp_internal;
@@ -332,14 +334,6 @@ Result<Rig> ImportRigImpl(const std::string& path, const RigImportOptions& optio
     return DataLoss(path + ": not a model: content is neither glTF 2.0, FBX nor COLLADA");
   if (format == RigFormat::kGlb) KEYANIM_RETURN_IF_ERROR(ai::ValidateGlbContainer(path));
   if (format == RigFormat::kFbxBinary) KEYANIM_RETURN_IF_ERROR(ai::ValidateFbxBinary(path));
-  if (options.timeout_s > 0)
-    KEYANIM_RETURN_IF_ERROR(ai::ProbeBounded(
-        path,
-        [&] {
-          Assimp::Importer probe;
-          return ReadScene(&probe, path, format, options).status();
-        },
-        options.timeout_s, options.memory_mib));
   Assimp::Importer importer;
   KEYANIM_ASSIGN_OR_RETURN(const aiScene* scene, ReadScene(&importer, path, format, options));
 
@@ -393,17 +387,43 @@ Result<Rig> ImportRigImpl(const std::string& path, const RigImportOptions& optio
   return rig;
 }
 
-}  // namespace
-
-Result<Rig> ImportRig(const std::string& path, const RigImportOptions& options,
-                      RigImportReport* report) {
+// ImportRigImpl with its exceptions as DataLoss; std::bad_alloc is left to
+// the bounded child, which reports it as the memory limit.
+Result<Rig> ImportRigCaught(const std::string& path, const RigImportOptions& options,
+                            RigImportReport* report, bool rethrow_bad_alloc) {
   try {
     return ImportRigImpl(path, options, report);
+  } catch (const std::bad_alloc&) {
+    if (rethrow_bad_alloc) throw;
+    return DataLoss(path + ": import failed: " + std::bad_alloc().what());
   } catch (const std::exception& e) {
     return DataLoss(path + ": import failed: " + e.what());
   } catch (...) {
     return DataLoss(path + ": import failed with an unknown exception");
   }
+}
+
+}  // namespace
+
+Result<Rig> ImportRig(const std::string& path, const RigImportOptions& options,
+                      RigImportReport* report) {
+  if (options.timeout_s <= 0) return ImportRigCaught(path, options, report, false);
+  // The whole import runs in the bounded child, which sends the Rig back.
+  std::string bytes;
+  KEYANIM_RETURN_IF_ERROR(ai::RunBounded(
+      path,
+      [&](std::string* out) -> Status {
+        RigImportReport child_report;
+        KEYANIM_ASSIGN_OR_RETURN(const Rig rig,
+                                 ImportRigCaught(path, options, &child_report, true));
+        rig_wire::EncodeRig(rig, child_report.warnings, out);
+        return Status::Ok();
+      },
+      options.timeout_s, options.memory_mib, &bytes));
+  Rig rig;
+  KEYANIM_RETURN_IF_ERROR(
+      rig_wire::DecodeRig(bytes, path, &rig, report ? &report->warnings : nullptr));
+  return rig;
 }
 
 }  // namespace keyanim

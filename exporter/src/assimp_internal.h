@@ -48,12 +48,14 @@ Status ValidateGlbContainer(const std::string& path);
 // buffer from its element count alone. Errors start with `path`.
 Status ValidateFbxBinary(const std::string& path);
 
-// Runs `probe` (an Assimp parse of `path`) in a forked child limited to
-// `timeout_s` of wall time and `memory_mib` MiB of address space beyond the
-// parent's (0: 2 GiB + 256 x the file's size); returns the probe's Status, or
-// DataLoss naming `path` when the child ran out of time or memory or died.
-Status ProbeBounded(const std::string& path, const std::function<Status()>& probe, double timeout_s,
-                    long memory_mib);
+// Runs `work` (the import of `path`, which fills its argument with the
+// result's bytes) in a forked child limited to `timeout_s` of wall time and
+// `memory_mib` MiB of address space beyond the parent's (0: 2 GiB + 256 x the
+// file's size). Returns work's Status, with the bytes in *result when it is
+// Ok, or DataLoss naming `path` when the child ran out of time or memory or
+// died.
+Status RunBounded(const std::string& path, const std::function<Status(std::string*)>& work,
+                  double timeout_s, long memory_mib, std::string* result);
 
 // The skeleton as found in the Assimp scene, in keyanim model space.
 struct SceneSkeleton {

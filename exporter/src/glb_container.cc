@@ -3,41 +3,73 @@
 // tinygltf would also parse the whole file, and Assimp 5.2.5 must not see a
 // truncated file at all (it either reads past the buffer or accepts a partial
 // mesh silently).
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 #include "assimp_internal.h"
 
 namespace keyanim::assimp_internal {
 namespace {
 
-uint32_t ReadU32(const std::vector<char>& bytes, size_t offset) {
+uint32_t ReadU32(const char* bytes) {
   uint32_t v = 0;
-  std::memcpy(&v, bytes.data() + offset, sizeof(v));  // glb is little-endian, as is x86/arm
+  std::memcpy(&v, bytes, sizeof(v));  // glb is little-endian, as is x86/arm
   return v;
 }
 
 std::string Bytes(uint64_t n) { return std::to_string(n) + " bytes"; }
 
+// `n` bytes at `offset` of `in` into *out (false: a read error).
+bool ReadAt(std::ifstream& in, uint64_t offset, size_t n, char* out) {
+  in.seekg(static_cast<std::streamoff>(offset));
+  in.read(out, static_cast<std::streamsize>(n));
+  return static_cast<size_t>(in.gcount()) == n;
+}
+
+// The JSON chunk's document with only its top-level "buffers" kept: the rest
+// is parsed (so its syntax is checked) but not stored. Discarded: no parse.
+nlohmann::json ParseBuffers(const std::string& json) {
+  const nlohmann::json::parser_callback_t only_buffers =
+      [](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        return !(depth == 1 && event == nlohmann::json::parse_event_t::key && parsed != "buffers");
+      };
+  return nlohmann::json::parse(json, only_buffers, false);
+}
+
+// The first buffer (the BIN chunk, no "uri") declares no more than the BIN
+// chunk holds.
+Status CheckFirstBuffer(const std::string& path, const nlohmann::json& doc, uint64_t bin_length) {
+  if (doc.is_object() && doc.contains("buffers") && doc["buffers"].is_array() &&
+      !doc["buffers"].empty() && !doc["buffers"][0].contains("uri")) {
+    const auto& len = doc["buffers"][0]["byteLength"];
+    if (len.is_number_unsigned() && len.get<uint64_t>() > bin_length)
+      return DataLoss(path + ": truncated glb: buffer 0 declares " + Bytes(len.get<uint64_t>()) +
+                      ", the BIN chunk holds " + Bytes(bin_length));
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
+// Reads the header, the chunk headers and the JSON chunk only: the BIN
+// chunk's bytes are Assimp's to read.
 Status ValidateGlbContainer(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return IoError(path + ": cannot open for reading");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const uint64_t size = bytes.size();
+  const uint64_t size = static_cast<uint64_t>(std::max<std::streamoff>(in.tellg(), 0));
+  char header[12];
   if (size < 12)
     return DataLoss(path + ": truncated glb: " + Bytes(size) + ", the header alone is 12 bytes");
-  if (std::memcmp(bytes.data(), "glTF", 4) != 0) return DataLoss(path + ": not a glb (bad magic)");
-  const uint32_t version = ReadU32(bytes, 4);
+  if (!ReadAt(in, 0, sizeof(header), header)) return IoError(path + ": cannot read");
+  if (std::memcmp(header, "glTF", 4) != 0) return DataLoss(path + ": not a glb (bad magic)");
+  const uint32_t version = ReadU32(header + 4);
   if (version != 2)
     return DataLoss(path + ": glb version " + std::to_string(version) + " (only 2 is supported)");
-  const uint64_t declared = ReadU32(bytes, 8);
+  const uint64_t declared = ReadU32(header + 8);
   if (declared > size)
     return DataLoss(path + ": truncated glb: file is " + Bytes(size) + ", its header declares " +
                     Bytes(declared));
@@ -47,13 +79,17 @@ Status ValidateGlbContainer(const std::string& path) {
   uint64_t offset = 12;
   int chunk = 0;
   uint64_t bin_length = 0;
+  nlohmann::json doc;
   while (offset < size) {
     if (offset + 8 > size)
       return DataLoss(path + ": truncated glb: chunk " + std::to_string(chunk) +
                       " header at byte " + std::to_string(offset) + " runs past the end (" +
                       Bytes(size) + ")");
-    const uint64_t length = ReadU32(bytes, offset);
-    const uint32_t type = ReadU32(bytes, offset + 4);
+    char chunk_header[8];
+    if (!ReadAt(in, offset, sizeof(chunk_header), chunk_header))
+      return IoError(path + ": cannot read");
+    const uint64_t length = ReadU32(chunk_header);
+    const uint32_t type = ReadU32(chunk_header + 4);
     if (offset + 8 + length > size)
       return DataLoss(path + ": truncated glb: chunk " + std::to_string(chunk) + " declares " +
                       Bytes(length) + " at byte " + std::to_string(offset + 8) +
@@ -61,8 +97,10 @@ Status ValidateGlbContainer(const std::string& path) {
     if (chunk == 0) {
       if (type != 0x4E4F534Au)  // "JSON"
         return DataLoss(path + ": corrupt glb: first chunk is not JSON");
-      const char* begin = bytes.data() + offset + 8;
-      if (!nlohmann::json::accept(begin, begin + length))
+      std::string json(length, '\0');  // within the file: checked above
+      if (!ReadAt(in, offset + 8, length, json.data())) return IoError(path + ": cannot read");
+      doc = ParseBuffers(json);
+      if (doc.is_discarded())
         return DataLoss(path + ": corrupt glb: the JSON chunk (" + Bytes(length) +
                         ") does not parse");
     } else if (type == 0x004E4942u) {  // "BIN\0"
@@ -72,18 +110,7 @@ Status ValidateGlbContainer(const std::string& path) {
     ++chunk;
   }
   if (chunk == 0) return DataLoss(path + ": truncated glb: no JSON chunk");
-  // The JSON's first buffer (the BIN chunk) must fit in the chunk.
-  const char* begin = bytes.data() + 20;
-  const nlohmann::json doc =
-      nlohmann::json::parse(begin, begin + ReadU32(bytes, 12), nullptr, false);
-  if (doc.is_object() && doc.contains("buffers") && doc["buffers"].is_array() &&
-      !doc["buffers"].empty() && !doc["buffers"][0].contains("uri")) {
-    const auto& len = doc["buffers"][0]["byteLength"];
-    if (len.is_number_unsigned() && len.get<uint64_t>() > bin_length)
-      return DataLoss(path + ": truncated glb: buffer 0 declares " + Bytes(len.get<uint64_t>()) +
-                      ", the BIN chunk holds " + Bytes(bin_length));
-  }
-  return Status::Ok();
+  return CheckFirstBuffer(path, doc, bin_length);
 }
 
 }  // namespace keyanim::assimp_internal

@@ -1,11 +1,10 @@
-// The bounded probe of an Assimp import (assimp_internal.h, ProbeBounded).
+// The bounded run of an Assimp import (assimp_internal.h, RunBounded).
 // Why a child process: Assimp 5.2.5 has no hook inside its converters (its
 // ProgressHandler is called between stages), so neither a loop nor an
 // allocation inside it can be stopped in-process; a child under RLIMIT_AS and
-// a timer can be killed and leaves the host intact. The child only reports a
-// Status over a pipe; the scene itself is re-read in the parent (Assimp scenes
-// hold pointers, and no serialisation of them keeps FBX/COLLADA metadata), so
-// the bound costs one extra parse of the file.
+// a timer can be killed and leaves the host intact. The child does the whole
+// import and sends its result over a pipe as bytes (rig_wire.h: the Rig, not
+// the Assimp scene, which holds pointers), so the file is parsed once.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -17,6 +16,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -46,7 +46,30 @@ long AddressSpaceBytes() {
   return pages * ::sysconf(_SC_PAGESIZE);
 }
 
-[[noreturn]] void RunChild(int fd, const std::function<Status()>& probe, long memory_bytes) {
+// The reply's length goes first, so the parent sizes its buffer once (each
+// page a growing buffer touches costs a page fault).
+using ReplyLength = uint64_t;
+// The parent reserves at most this much ahead of the bytes arriving.
+constexpr ReplyLength kMaxReserve = ReplyLength{1} << 30;
+
+void WriteAll(int fd, const char* data, size_t size) {
+  for (size_t done = 0; done < size;) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<size_t>(n);
+  }
+}
+
+void WriteReply(int fd, const std::string& reply) {
+  const ReplyLength length = reply.size();
+  WriteAll(fd, reinterpret_cast<const char*>(&length), sizeof(length));
+  WriteAll(fd, reply.data(), reply.size());
+}
+
+// Sends the work's bytes (exit 0) or its error message (exit: its code).
+[[noreturn]] void RunChild(int fd, const std::function<Status(std::string*)>& work,
+                           long memory_bytes) {
 #ifndef KEYANIM_ASAN
   const rlimit limit{static_cast<rlim_t>(AddressSpaceBytes() + memory_bytes),
                      static_cast<rlim_t>(AddressSpaceBytes() + memory_bytes)};
@@ -55,9 +78,10 @@ long AddressSpaceBytes() {
   (void)memory_bytes;
 #endif
   Status s;
+  std::string bytes;
   int code = 0;
   try {
-    s = probe();
+    s = work(&bytes);
     code = static_cast<int>(s.code());
     // Assimp catches std::bad_alloc itself and reports it as its error text.
     if (s.message().find("bad_alloc") != std::string::npos) code = kExitOutOfMemory;
@@ -66,12 +90,8 @@ long AddressSpaceBytes() {
   } catch (...) {
     code = static_cast<int>(StatusCode::kInternal);
   }
-  const std::string& m = s.message();
-  for (size_t done = 0; done < m.size();) {
-    const ssize_t n = ::write(fd, m.data() + done, m.size() - done);
-    if (n <= 0) break;
-    done += static_cast<size_t>(n);
-  }
+  WriteReply(fd, code == 0 ? bytes : s.message());
+  // _exit: no static destructors, no flush of buffers copied from the parent.
   ::_exit(code);
 }
 
@@ -79,8 +99,8 @@ std::string Mib(long bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
 }  // namespace
 
-Status ProbeBounded(const std::string& path, const std::function<Status()>& probe, double timeout_s,
-                    long memory_mib) {
+Status RunBounded(const std::string& path, const std::function<Status(std::string*)>& work,
+                  double timeout_s, long memory_mib, std::string* result) {
   struct stat st {};
   const long file_bytes = ::stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : 0;
   const long memory = memory_mib > 0 ? memory_mib << 20 : (2048L << 20) + 256 * file_bytes;
@@ -94,13 +114,13 @@ Status ProbeBounded(const std::string& path, const std::function<Status()>& prob
   }
   if (pid == 0) {
     ::close(fds[0]);
-    RunChild(fds[1], probe, memory);
+    RunChild(fds[1], work, memory);
   }
   ::close(fds[1]);
-  std::string message;
+  std::string received;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   bool timed_out = false;
-  char buffer[4096];
+  char buffer[1 << 16];
   while (true) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         deadline - std::chrono::steady_clock::now());
@@ -114,7 +134,13 @@ Status ProbeBounded(const std::string& path, const std::function<Status()>& prob
     if (r <= 0) continue;
     const ssize_t n = ::read(fds[0], buffer, sizeof(buffer));
     if (n <= 0) break;  // EOF: the child is done
-    message.append(buffer, static_cast<size_t>(n));
+    const bool had_length = received.size() >= sizeof(ReplyLength);
+    received.append(buffer, static_cast<size_t>(n));
+    if (!had_length && received.size() >= sizeof(ReplyLength)) {
+      ReplyLength length = 0;
+      std::memcpy(&length, received.data(), sizeof(length));
+      received.reserve(sizeof(length) + static_cast<size_t>(std::min(length, kMaxReserve)));
+    }
   }
   ::close(fds[0]);
   if (timed_out) ::kill(pid, SIGKILL);
@@ -134,10 +160,19 @@ Status ProbeBounded(const std::string& path, const std::function<Status()>& prob
   if (code == kExitOutOfMemory)
     return DataLoss(path + ": import needs more than " + Mib(memory) +
                     " of memory (a corrupt file, or raise RigImportOptions::memory_mib)");
-  if (code == 0) return Status::Ok();
-  if (code > static_cast<int>(StatusCode::kInternal) || message.empty())
+  ReplyLength length = 0;
+  if (received.size() >= sizeof(length)) std::memcpy(&length, received.data(), sizeof(length));
+  if (received.size() < sizeof(length) || received.size() - sizeof(length) != length)
+    return Internal(path + ": the bounded import's reply is incomplete (exit " +
+                    std::to_string(code) + ")");
+  received.erase(0, sizeof(length));  // in place: no second buffer
+  if (code == 0) {
+    *result = std::move(received);
+    return Status::Ok();
+  }
+  if (code > static_cast<int>(StatusCode::kInternal) || length == 0)
     return Internal(path + ": the bounded import failed (exit " + std::to_string(code) + ")");
-  return Status(static_cast<StatusCode>(code), message);
+  return Status(static_cast<StatusCode>(code), received);
 }
 
 }  // namespace keyanim::assimp_internal
