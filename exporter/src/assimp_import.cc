@@ -408,21 +408,22 @@ Result<Rig> ImportRigCaught(const std::string& path, const RigImportOptions& opt
 Result<Rig> ImportRig(const std::string& path, const RigImportOptions& options,
                       RigImportReport* report) {
   if (options.timeout_s <= 0) return ImportRigCaught(path, options, report, false);
-  // The whole import runs in the bounded child, which sends the Rig back.
-  std::string bytes;
-  KEYANIM_RETURN_IF_ERROR(ai::RunBounded(
-      path,
-      [&](std::string* out) -> Status {
-        RigImportReport child_report;
-        KEYANIM_ASSIGN_OR_RETURN(const Rig rig,
-                                 ImportRigCaught(path, options, &child_report, true));
-        rig_wire::EncodeRig(rig, child_report.warnings, out);
-        return Status::Ok();
-      },
-      options.timeout_s, options.memory_mib, &bytes));
+  // The whole import runs in the bounded child, which hands the Rig back.
+  const auto work = [&](const std::function<char*(size_t)>& allocate) -> Status {
+    RigImportReport child_report;
+    KEYANIM_ASSIGN_OR_RETURN(const Rig imported,
+                             ImportRigCaught(path, options, &child_report, true));
+    char* out = allocate(rig_wire::EncodedSize(imported, child_report.warnings));
+    if (out == nullptr) throw std::bad_alloc();  // the child's memory limit
+    rig_wire::EncodeRig(imported, child_report.warnings, out);
+    return Status::Ok();
+  };
   Rig rig;
+  const auto consume = [&](const char* data, size_t size) {
+    return rig_wire::DecodeRig(data, size, path, &rig, report ? &report->warnings : nullptr);
+  };
   KEYANIM_RETURN_IF_ERROR(
-      rig_wire::DecodeRig(bytes, path, &rig, report ? &report->warnings : nullptr));
+      ai::RunBounded(path, work, consume, options.timeout_s, options.memory_mib));
   return rig;
 }
 

@@ -48,14 +48,20 @@ Status ValidateGlbContainer(const std::string& path);
 // buffer from its element count alone. Errors start with `path`.
 Status ValidateFbxBinary(const std::string& path);
 
-// Runs `work` (the import of `path`, which fills its argument with the
-// result's bytes) in a forked child limited to `timeout_s` of wall time and
-// `memory_mib` MiB of address space beyond the parent's (0: 2 GiB + 256 x the
-// file's size). Returns work's Status, with the bytes in *result when it is
-// Ok, or DataLoss naming `path` when the child ran out of time or memory or
-// died.
-Status RunBounded(const std::string& path, const std::function<Status(std::string*)>& work,
-                  double timeout_s, long memory_mib, std::string* result);
+// The bounded child's work: it puts its result in the n bytes that
+// `allocate(n)` gives (once; null when they cannot be had), shared with the
+// parent, and returns its Status.
+using BoundedWork = std::function<Status(const std::function<char*(size_t n)>& allocate)>;
+// The parent's reading of those bytes once the child has ended with Ok.
+using BoundedResult = std::function<Status(const char* data, size_t size)>;
+
+// Runs `work` (the import of `path`) in a forked child limited to
+// `timeout_s` of wall time and `memory_mib` MiB of address space beyond the
+// parent's (0: 2 GiB + 256 x the file's size), then `consume` on its result.
+// Returns work's or consume's error, or DataLoss naming `path` when the child
+// ran out of time or memory or died.
+Status RunBounded(const std::string& path, const BoundedWork& work, const BoundedResult& consume,
+                  double timeout_s, long memory_mib);
 
 // The skeleton as found in the Assimp scene, in keyanim model space.
 struct SceneSkeleton {

@@ -3,11 +3,15 @@
 // ProgressHandler is called between stages), so neither a loop nor an
 // allocation inside it can be stopped in-process; a child under RLIMIT_AS and
 // a timer can be killed and leaves the host intact. The child does the whole
-// import and sends its result over a pipe as bytes (rig_wire.h: the Rig, not
-// the Assimp scene, which holds pointers), so the file is parsed once.
+// import and leaves its result (rig_wire.h: the Rig, not the Assimp scene,
+// which holds pointers) in a memfd the parent maps after the child exits, so
+// the file is parsed once and the result is not copied through a pipe (on a
+// VM with shadow page tables, 0.5 MB through a pipe costs ~4 ms). The pipe
+// carries an error's message and the end of the child.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -16,7 +20,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -46,30 +49,25 @@ long AddressSpaceBytes() {
   return pages * ::sysconf(_SC_PAGESIZE);
 }
 
-// The reply's length goes first, so the parent sizes its buffer once (each
-// page a growing buffer touches costs a page fault).
-using ReplyLength = uint64_t;
-// The parent reserves at most this much ahead of the bytes arriving.
-constexpr ReplyLength kMaxReserve = ReplyLength{1} << 30;
-
-void WriteAll(int fd, const char* data, size_t size) {
-  for (size_t done = 0; done < size;) {
-    const ssize_t n = ::write(fd, data + done, size - done);
+void WriteAll(int fd, const std::string& bytes) {
+  for (size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     done += static_cast<size_t>(n);
   }
 }
 
-void WriteReply(int fd, const std::string& reply) {
-  const ReplyLength length = reply.size();
-  WriteAll(fd, reinterpret_cast<const char*>(&length), sizeof(length));
-  WriteAll(fd, reply.data(), reply.size());
+// The work's result buffer: `result_fd` sized to n bytes and mapped shared.
+char* MapResult(int result_fd, size_t n) {
+  if (n == 0 || ::ftruncate(result_fd, static_cast<off_t>(n)) != 0) return nullptr;
+  void* p = ::mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_SHARED, result_fd, 0);
+  return p == MAP_FAILED ? nullptr : static_cast<char*>(p);
 }
 
-// Sends the work's bytes (exit 0) or its error message (exit: its code).
-[[noreturn]] void RunChild(int fd, const std::function<Status(std::string*)>& work,
-                           long memory_bytes) {
+// Runs the work (its result in result_fd, exit 0) or sends its error message
+// (exit: its code).
+[[noreturn]] void RunChild(int fd, int result_fd, const BoundedWork& work, long memory_bytes) {
 #ifndef KEYANIM_ASAN
   const rlimit limit{static_cast<rlim_t>(AddressSpaceBytes() + memory_bytes),
                      static_cast<rlim_t>(AddressSpaceBytes() + memory_bytes)};
@@ -78,10 +76,9 @@ void WriteReply(int fd, const std::string& reply) {
   (void)memory_bytes;
 #endif
   Status s;
-  std::string bytes;
   int code = 0;
   try {
-    s = work(&bytes);
+    s = work([result_fd](size_t n) { return MapResult(result_fd, n); });
     code = static_cast<int>(s.code());
     // Assimp catches std::bad_alloc itself and reports it as its error text.
     if (s.message().find("bad_alloc") != std::string::npos) code = kExitOutOfMemory;
@@ -90,63 +87,48 @@ void WriteReply(int fd, const std::string& reply) {
   } catch (...) {
     code = static_cast<int>(StatusCode::kInternal);
   }
-  WriteReply(fd, code == 0 ? bytes : s.message());
+  if (code != 0) WriteAll(fd, s.message());
   // _exit: no static destructors, no flush of buffers copied from the parent.
   ::_exit(code);
 }
 
 std::string Mib(long bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
-}  // namespace
-
-Status RunBounded(const std::string& path, const std::function<Status(std::string*)>& work,
-                  double timeout_s, long memory_mib, std::string* result) {
-  struct stat st {};
-  const long file_bytes = ::stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : 0;
-  const long memory = memory_mib > 0 ? memory_mib << 20 : (2048L << 20) + 256 * file_bytes;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return Internal(path + ": cannot create a pipe for the import");
-  std::fflush(nullptr);  // the child must not flush the parent's buffers again
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]), ::close(fds[1]);
-    return Internal(path + ": cannot fork the bounded import");
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    RunChild(fds[1], work, memory);
-  }
-  ::close(fds[1]);
-  std::string received;
+// Appends what arrives on `fd` to *message until EOF (true) or the deadline
+// (false).
+bool ReadUntilEof(int fd, double timeout_s, std::string* message) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  bool timed_out = false;
-  char buffer[1 << 16];
+  char buffer[4096];
   while (true) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
+    if (left.count() <= 0) return false;
+    pollfd p{fd, POLLIN, 0};
     const int r = ::poll(&p, 1, static_cast<int>(std::min<long>(left.count(), 1000)));
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) continue;
-    const ssize_t n = ::read(fds[0], buffer, sizeof(buffer));
-    if (n <= 0) break;  // EOF: the child is done
-    const bool had_length = received.size() >= sizeof(ReplyLength);
-    received.append(buffer, static_cast<size_t>(n));
-    if (!had_length && received.size() >= sizeof(ReplyLength)) {
-      ReplyLength length = 0;
-      std::memcpy(&length, received.data(), sizeof(length));
-      received.reserve(sizeof(length) + static_cast<size_t>(std::min(length, kMaxReserve)));
-    }
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n <= 0) return true;  // EOF: the child is done
+    message->append(buffer, static_cast<size_t>(n));
   }
-  ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+}
+
+// Maps the child's result and hands it to `consume`.
+Status ConsumeResult(const std::string& path, int result_fd, const BoundedResult& consume) {
+  struct stat st {};
+  if (::fstat(result_fd, &st) != 0 || st.st_size <= 0)
+    return Internal(path + ": the bounded import left no result");
+  const size_t size = static_cast<size_t>(st.st_size);
+  void* p = ::mmap(nullptr, size, PROT_READ, MAP_SHARED, result_fd, 0);
+  if (p == MAP_FAILED) return Internal(path + ": cannot map the bounded import's result");
+  const Status s = consume(static_cast<const char*>(p), size);
+  ::munmap(p, size);
+  return s;
+}
+
+// The Status of a child that ended with wait `status` after sending `message`.
+Status ChildStatus(const std::string& path, int status, bool timed_out, double timeout_s,
+                   long memory, const std::string& message) {
   char limit[64];
   std::snprintf(limit, sizeof(limit), "%g s", timeout_s);
   if (timed_out)
@@ -160,19 +142,48 @@ Status RunBounded(const std::string& path, const std::function<Status(std::strin
   if (code == kExitOutOfMemory)
     return DataLoss(path + ": import needs more than " + Mib(memory) +
                     " of memory (a corrupt file, or raise RigImportOptions::memory_mib)");
-  ReplyLength length = 0;
-  if (received.size() >= sizeof(length)) std::memcpy(&length, received.data(), sizeof(length));
-  if (received.size() < sizeof(length) || received.size() - sizeof(length) != length)
-    return Internal(path + ": the bounded import's reply is incomplete (exit " +
-                    std::to_string(code) + ")");
-  received.erase(0, sizeof(length));  // in place: no second buffer
-  if (code == 0) {
-    *result = std::move(received);
-    return Status::Ok();
-  }
-  if (code > static_cast<int>(StatusCode::kInternal) || length == 0)
+  if (code == 0) return Status::Ok();
+  if (code > static_cast<int>(StatusCode::kInternal) || message.empty())
     return Internal(path + ": the bounded import failed (exit " + std::to_string(code) + ")");
-  return Status(static_cast<StatusCode>(code), received);
+  return Status(static_cast<StatusCode>(code), message);
+}
+
+}  // namespace
+
+Status RunBounded(const std::string& path, const BoundedWork& work, const BoundedResult& consume,
+                  double timeout_s, long memory_mib) {
+  struct stat st {};
+  const long file_bytes = ::stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : 0;
+  const long memory = memory_mib > 0 ? memory_mib << 20 : (2048L << 20) + 256 * file_bytes;
+  const int result_fd = ::memfd_create("keyanim-import", MFD_CLOEXEC);
+  if (result_fd < 0) return Internal(path + ": cannot create the import's result buffer");
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    ::close(result_fd);
+    return Internal(path + ": cannot create a pipe for the import");
+  }
+  std::fflush(nullptr);  // the child must not flush the parent's buffers again
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]), ::close(result_fd);
+    return Internal(path + ": cannot fork the bounded import");
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    RunChild(fds[1], result_fd, work, memory);
+  }
+  ::close(fds[1]);
+  std::string message;
+  const bool timed_out = !ReadUntilEof(fds[0], timeout_s, &message);
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  Status s = ChildStatus(path, status, timed_out, timeout_s, memory, message);
+  if (s.ok()) s = ConsumeResult(path, result_fd, consume);
+  ::close(result_fd);
+  return s;
 }
 
 }  // namespace keyanim::assimp_internal

@@ -23,17 +23,16 @@ static_assert(sizeof(Clip) == 104, "Clip changed: update rig_wire.cc");
 static_assert(sizeof(Transform) == 96, "Transform changed: update rig_wire.cc");
 #endif
 
-// Appends to *out, or only counts the bytes when out is null (EncodeRig sizes
-// its buffer first: each page a growing buffer touches is a page fault).
+// Writes at out, or only counts the bytes when out is null (EncodedSize).
 class Writer {
  public:
-  explicit Writer(std::string* out) : out_(out) {}
+  explicit Writer(char* out) : out_(out) {}
   size_t size() const { return size_; }
   template <typename T>
   void Raw(const T* data, size_t n) {
     static_assert(std::is_trivially_copyable_v<T>);
+    if (out_ && n > 0) std::memcpy(out_ + size_, data, n * sizeof(T));
     size_ += n * sizeof(T);
-    if (out_) out_->append(reinterpret_cast<const char*>(data), n * sizeof(T));
   }
   void Count(size_t n) {
     const uint64_t v = n;
@@ -57,20 +56,20 @@ class Writer {
   }
 
  private:
-  std::string* out_;
+  char* out_;
   size_t size_ = 0;
 };
 
 class Reader {
  public:
-  explicit Reader(const std::string& bytes) : bytes_(bytes) {}
+  Reader(const char* data, size_t size) : data_(data), size_(size) {}
   bool ok() const { return ok_; }
-  bool done() const { return ok_ && pos_ == bytes_.size(); }
+  bool done() const { return ok_ && pos_ == size_; }
 
   template <typename T>
   void Raw(T* data, size_t n) {
     if (!Fits(n, sizeof(T))) return;
-    std::memcpy(static_cast<void*>(data), bytes_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(data), data_ + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
   // A count of items of at least `item_bytes` each, 0 once the buffer is
@@ -78,7 +77,7 @@ class Reader {
   size_t Count(size_t item_bytes) {
     uint64_t v = 0;
     Raw(&v, 1);
-    if (!ok_ || (item_bytes > 0 && v > (bytes_.size() - pos_) / item_bytes)) {
+    if (!ok_ || (item_bytes > 0 && v > (size_ - pos_) / item_bytes)) {
       ok_ = false;
       return 0;
     }
@@ -115,11 +114,12 @@ class Reader {
 
  private:
   bool Fits(size_t n, size_t size) {
-    if (ok_ && n <= (bytes_.size() - pos_) / size) return true;
+    if (ok_ && n <= (size_ - pos_) / size) return true;
     ok_ = false;
     return false;
   }
-  const std::string& bytes_;
+  const char* data_;
+  size_t size_;
   size_t pos_ = 0;
   bool ok_ = true;
 };
@@ -209,17 +209,20 @@ void Encode(const Rig& rig, const std::vector<std::string>& warnings, Writer& w)
 
 }  // namespace
 
-void EncodeRig(const Rig& rig, const std::vector<std::string>& warnings, std::string* out) {
+size_t EncodedSize(const Rig& rig, const std::vector<std::string>& warnings) {
   Writer count(nullptr);
   Encode(rig, warnings, count);
-  out->reserve(out->size() + count.size());
+  return count.size();
+}
+
+void EncodeRig(const Rig& rig, const std::vector<std::string>& warnings, char* out) {
   Writer w(out);
   Encode(rig, warnings, w);
 }
 
-Status DecodeRig(const std::string& bytes, const std::string& path, Rig* rig,
+Status DecodeRig(const char* data, size_t size, const std::string& path, Rig* rig,
                  std::vector<std::string>* warnings) {
-  Reader r(bytes);
+  Reader r(data, size);
   rig->source_path = r.String();
   rig->source_format = r.String();
   rig->source_up_axis = r.String();
@@ -243,8 +246,8 @@ Status DecodeRig(const std::string& bytes, const std::string& path, Rig* rig,
     if (warnings) warnings->push_back(std::move(warning));
   }
   if (!r.done())
-    return Internal(path + ": the bounded import's result is malformed (" +
-                    std::to_string(bytes.size()) + " bytes)");
+    return Internal(path + ": the bounded import's result is malformed (" + std::to_string(size) +
+                    " bytes)");
   return Status::Ok();
 }
 

@@ -14,13 +14,16 @@
 
 namespace keyanim::rig_wire {
 
-// Appends `rig` and `warnings` to *out.
-void EncodeRig(const Rig& rig, const std::vector<std::string>& warnings, std::string* out);
+// The bytes EncodeRig writes for `rig` and `warnings`.
+size_t EncodedSize(const Rig& rig, const std::vector<std::string>& warnings);
+// Writes exactly EncodedSize(rig, warnings) bytes at `out`.
+void EncodeRig(const Rig& rig, const std::vector<std::string>& warnings, char* out);
 
-// Reads what EncodeRig wrote into *rig and appends the warnings to *warnings
-// (may be null). Every count is checked against the bytes left before
-// anything is allocated; a short or malformed buffer is Internal naming `path`.
-Status DecodeRig(const std::string& bytes, const std::string& path, Rig* rig,
+// Reads what EncodeRig wrote (`size` bytes at `data`) into *rig and appends
+// the warnings to *warnings (may be null). Every count is checked against the
+// bytes left before anything is allocated; a short or malformed buffer is
+// Internal naming `path`.
+Status DecodeRig(const char* data, size_t size, const std::string& path, Rig* rig,
                  std::vector<std::string>* warnings);
 
 }  // namespace keyanim::rig_wire
