@@ -1,5 +1,5 @@
-// The bounded import (a forked child that sends the Rig back over a pipe,
-// exporter/src/rig_wire.h) gives the same Rig, bit for bit, and the same
+// The bounded import (a forked child that hands the Rig back through shared
+// memory, exporter/src/rig_wire.h) gives the same Rig, bit for bit, and the same
 // warnings as the import run in-process (timeout_s = 0).
 #include <gtest/gtest.h>
 

@@ -18,13 +18,14 @@ struct RigImportOptions {
   double default_fps = 30.0;
   // Refuse a rig without a skinned mesh (set false for animation-only files).
   bool require_skin = true;
-  // Assimp's parse runs first in a forked child bounded in wall time (s) and
-  // address space (MiB; 0 = 2 GiB + 256 x the file's size): a corrupt file
-  // can make Assimp loop or allocate without end (an FBX rotation key of 1e30
-  // degrees makes it insert keys every 180 degrees). Past a limit the import
-  // fails with DataLoss naming the file. timeout_s <= 0 disables the child
-  // (the parse then runs once, in-process). Sanitizer builds apply the time
-  // limit only (ASan reserves terabytes of address space).
+  // The import runs in a forked child bounded in wall time (s) and address
+  // space (MiB; 0 = 2 GiB + 256 x the file's size), which hands the Rig back
+  // (the file is parsed once): a corrupt file can make Assimp loop or
+  // allocate without end (an FBX rotation key of 1e30 degrees makes it insert
+  // keys every 180 degrees) or crash. Past a limit the import fails with
+  // DataLoss naming the file. timeout_s <= 0 disables the child (the import
+  // then runs in-process, unbounded). Sanitizer builds apply the time limit
+  // only (ASan reserves terabytes of address space).
   double timeout_s = 60.0;
   long memory_mib = 0;
 };
