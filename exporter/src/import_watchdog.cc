@@ -9,6 +9,7 @@
 // VM with shadow page tables, 0.5 MB through a pipe costs ~4 ms). The pipe
 // carries an error's message and the end of the child.
 #include <fcntl.h>
+#include <malloc.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "assimp_internal.h"
@@ -75,6 +77,11 @@ char* MapResult(int result_fd, size_t n) {
 #else
   (void)memory_bytes;
 #endif
+  // Large blocks from the heap, kept when freed: Assimp's big buffers are
+  // reused instead of mapped afresh, each page costing a new fault (~90 of
+  // ~760 for a 350 KB glb). The child is short-lived, so nothing is trimmed.
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   Status s;
   int code = 0;
   try {
