@@ -1,14 +1,18 @@
-// The bounded probe of an Assimp import (assimp_internal.h, ProbeBounded).
+// The bounded run of an Assimp import (assimp_internal.h, RunBounded).
 // Why a child process: Assimp 5.2.5 has no hook inside its converters (its
 // ProgressHandler is called between stages), so neither a loop nor an
 // allocation inside it can be stopped in-process; a child under RLIMIT_AS and
-// a timer can be killed and leaves the host intact. The child only reports a
-// Status over a pipe; the scene itself is re-read in the parent (Assimp scenes
-// hold pointers, and no serialisation of them keeps FBX/COLLADA metadata), so
-// the bound costs one extra parse of the file.
+// a timer can be killed and leaves the host intact. The child does the whole
+// import and leaves its result (rig_wire.h: the Rig, not the Assimp scene,
+// which holds pointers) in a memfd the parent maps after the child exits, so
+// the file is parsed once and the result is not copied through a pipe (on a
+// VM with shadow page tables, 0.5 MB through a pipe costs ~4 ms). The pipe
+// carries an error's message and the end of the child.
 #include <fcntl.h>
+#include <malloc.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -19,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "assimp_internal.h"
@@ -46,7 +51,25 @@ long AddressSpaceBytes() {
   return pages * ::sysconf(_SC_PAGESIZE);
 }
 
-[[noreturn]] void RunChild(int fd, const std::function<Status()>& probe, long memory_bytes) {
+void WriteAll(int fd, const std::string& bytes) {
+  for (size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<size_t>(n);
+  }
+}
+
+// The work's result buffer: `result_fd` sized to n bytes and mapped shared.
+char* MapResult(int result_fd, size_t n) {
+  if (n == 0 || ::ftruncate(result_fd, static_cast<off_t>(n)) != 0) return nullptr;
+  void* p = ::mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_SHARED, result_fd, 0);
+  return p == MAP_FAILED ? nullptr : static_cast<char*>(p);
+}
+
+// Runs the work (its result in result_fd, exit 0) or sends its error message
+// (exit: its code).
+[[noreturn]] void RunChild(int fd, int result_fd, const BoundedWork& work, long memory_bytes) {
 #ifndef KEYANIM_ASAN
   const rlimit limit{static_cast<rlim_t>(AddressSpaceBytes() + memory_bytes),
                      static_cast<rlim_t>(AddressSpaceBytes() + memory_bytes)};
@@ -54,10 +77,15 @@ long AddressSpaceBytes() {
 #else
   (void)memory_bytes;
 #endif
+  // Large blocks from the heap, kept when freed: Assimp's big buffers are
+  // reused instead of mapped afresh, each page costing a new fault (~90 of
+  // ~760 for a 350 KB glb). The child is short-lived, so nothing is trimmed.
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   Status s;
   int code = 0;
   try {
-    s = probe();
+    s = work([result_fd](size_t n) { return MapResult(result_fd, n); });
     code = static_cast<int>(s.code());
     // Assimp catches std::bad_alloc itself and reports it as its error text.
     if (s.message().find("bad_alloc") != std::string::npos) code = kExitOutOfMemory;
@@ -66,61 +94,48 @@ long AddressSpaceBytes() {
   } catch (...) {
     code = static_cast<int>(StatusCode::kInternal);
   }
-  const std::string& m = s.message();
-  for (size_t done = 0; done < m.size();) {
-    const ssize_t n = ::write(fd, m.data() + done, m.size() - done);
-    if (n <= 0) break;
-    done += static_cast<size_t>(n);
-  }
+  if (code != 0) WriteAll(fd, s.message());
+  // _exit: no static destructors, no flush of buffers copied from the parent.
   ::_exit(code);
 }
 
 std::string Mib(long bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
-}  // namespace
-
-Status ProbeBounded(const std::string& path, const std::function<Status()>& probe, double timeout_s,
-                    long memory_mib) {
-  struct stat st {};
-  const long file_bytes = ::stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : 0;
-  const long memory = memory_mib > 0 ? memory_mib << 20 : (2048L << 20) + 256 * file_bytes;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return Internal(path + ": cannot create a pipe for the import");
-  std::fflush(nullptr);  // the child must not flush the parent's buffers again
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]), ::close(fds[1]);
-    return Internal(path + ": cannot fork the bounded import");
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    RunChild(fds[1], probe, memory);
-  }
-  ::close(fds[1]);
-  std::string message;
+// Appends what arrives on `fd` to *message until EOF (true) or the deadline
+// (false).
+bool ReadUntilEof(int fd, double timeout_s, std::string* message) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  bool timed_out = false;
   char buffer[4096];
   while (true) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
+    if (left.count() <= 0) return false;
+    pollfd p{fd, POLLIN, 0};
     const int r = ::poll(&p, 1, static_cast<int>(std::min<long>(left.count(), 1000)));
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) continue;
-    const ssize_t n = ::read(fds[0], buffer, sizeof(buffer));
-    if (n <= 0) break;  // EOF: the child is done
-    message.append(buffer, static_cast<size_t>(n));
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n <= 0) return true;  // EOF: the child is done
+    message->append(buffer, static_cast<size_t>(n));
   }
-  ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+}
+
+// Maps the child's result and hands it to `consume`.
+Status ConsumeResult(const std::string& path, int result_fd, const BoundedResult& consume) {
+  struct stat st {};
+  if (::fstat(result_fd, &st) != 0 || st.st_size <= 0)
+    return Internal(path + ": the bounded import left no result");
+  const size_t size = static_cast<size_t>(st.st_size);
+  void* p = ::mmap(nullptr, size, PROT_READ, MAP_SHARED, result_fd, 0);
+  if (p == MAP_FAILED) return Internal(path + ": cannot map the bounded import's result");
+  const Status s = consume(static_cast<const char*>(p), size);
+  ::munmap(p, size);
+  return s;
+}
+
+// The Status of a child that ended with wait `status` after sending `message`.
+Status ChildStatus(const std::string& path, int status, bool timed_out, double timeout_s,
+                   long memory, const std::string& message) {
   char limit[64];
   std::snprintf(limit, sizeof(limit), "%g s", timeout_s);
   if (timed_out)
@@ -138,6 +153,44 @@ Status ProbeBounded(const std::string& path, const std::function<Status()>& prob
   if (code > static_cast<int>(StatusCode::kInternal) || message.empty())
     return Internal(path + ": the bounded import failed (exit " + std::to_string(code) + ")");
   return Status(static_cast<StatusCode>(code), message);
+}
+
+}  // namespace
+
+Status RunBounded(const std::string& path, const BoundedWork& work, const BoundedResult& consume,
+                  double timeout_s, long memory_mib) {
+  struct stat st {};
+  const long file_bytes = ::stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : 0;
+  const long memory = memory_mib > 0 ? memory_mib << 20 : (2048L << 20) + 256 * file_bytes;
+  const int result_fd = ::memfd_create("keyanim-import", MFD_CLOEXEC);
+  if (result_fd < 0) return Internal(path + ": cannot create the import's result buffer");
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    ::close(result_fd);
+    return Internal(path + ": cannot create a pipe for the import");
+  }
+  std::fflush(nullptr);  // the child must not flush the parent's buffers again
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]), ::close(result_fd);
+    return Internal(path + ": cannot fork the bounded import");
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    RunChild(fds[1], result_fd, work, memory);
+  }
+  ::close(fds[1]);
+  std::string message;
+  const bool timed_out = !ReadUntilEof(fds[0], timeout_s, &message);
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  Status s = ChildStatus(path, status, timed_out, timeout_s, memory, message);
+  if (s.ok()) s = ConsumeResult(path, result_fd, consume);
+  ::close(result_fd);
+  return s;
 }
 
 }  // namespace keyanim::assimp_internal
