@@ -6,6 +6,7 @@
 // Frames BGR (channels 3); masks channels 1, 0 / 255, frame-sized.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -58,6 +59,11 @@ struct TrackedMask {
 struct TrackParams {
   SilhouettePrompt prompt;  // kNone: the largest proposed region of frame 0
   double max_hole_fraction = 0.01;
+  // A tracked frame's mask below this many pixels is a drop-out like a
+  // sudden shrink (the previous mask, moved, stands in, confidence 0): the
+  // silhouettes refuse a mask that small, and one lost frame should not
+  // fail the clip. The first frame's mask is kept as it is.
+  int64_t min_area = 1;
 };
 
 // Tracks forward from the prompt's frame (frame 0 without a prompt), then

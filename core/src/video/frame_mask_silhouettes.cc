@@ -20,6 +20,12 @@ namespace {
 
 constexpr int64_t kMaxClipBytes = int64_t{2} << 30;
 
+// The smallest mask, in pixels, a frame's silhouette is made from.
+int64_t MinMaskArea(const SilhouetteOptions& o, const FrameSource& src) {
+  return std::max<int64_t>(
+      1, static_cast<int64_t>(std::ceil(o.min_area_fraction * src.width() * src.height())));
+}
+
 Result<std::vector<Image>> DecodeAll(FrameSource& src) {
   std::vector<Image> frames;
   int64_t bytes = 0;
@@ -55,6 +61,7 @@ Result<std::vector<TrackedMask>> Track(const std::string& input, const Silhouett
   TrackParams params;
   params.prompt = o.prompt;
   params.max_hole_fraction = o.max_hole_fraction;
+  params.min_area = MinMaskArea(o, src);
   std::unique_ptr<MaskProposer> seg;
   if (learned) {
     const std::string cache_dir = !o.saliency_cache              ? ""
@@ -77,8 +84,7 @@ class MaskKeeper {
  public:
   MaskKeeper(const FrameSource& src, const SilhouetteOptions& o, Silhouettes* s)
       : src_(src), o_(o), s_(s) {
-    min_area_ = std::max<int64_t>(
-        1, static_cast<int64_t>(std::ceil(o.min_area_fraction * src.width() * src.height())));
+    min_area_ = MinMaskArea(o, src);
   }
 
   Status Add(const Image& mask, double confidence) {

@@ -194,7 +194,7 @@ Result<std::vector<TrackedMask>> TrackAnimal(const std::vector<Image>& frames,
     if (!prior.empty()) {
       confidence = IoU(mask, prior);
       const int64_t area = Area(mask), before = Area(prior);
-      if (area < kDropArea * before || confidence < kDropOverlap) {
+      if (area < kDropArea * before || confidence < kDropOverlap || area < params.min_area) {
         mask = prior;  // a drop-out: the animal did not vanish in one frame
         confidence = 0;
       }
