@@ -43,9 +43,15 @@ nlohmann::json ParseBuffers(const std::string& json) {
 // The first buffer (the BIN chunk, no "uri") declares no more than the BIN
 // chunk holds.
 Status CheckFirstBuffer(const std::string& path, const nlohmann::json& doc, uint64_t bin_length) {
-  if (doc.is_object() && doc.contains("buffers") && doc["buffers"].is_array() &&
-      !doc["buffers"].empty() && !doc["buffers"][0].contains("uri")) {
-    const auto& len = doc["buffers"][0]["byteLength"];
+  // find(), never a const operator[] on a missing key: that only asserts, and
+  // a release build reads past the map (a corrupt file's "buffers": [{}]).
+  const auto buffers = doc.is_object() ? doc.find("buffers") : doc.end();
+  if (buffers == doc.end() || !buffers->is_array() || buffers->empty()) return Status::Ok();
+  const nlohmann::json& first = buffers->front();
+  if (!first.is_object() || first.contains("uri")) return Status::Ok();
+  const auto length = first.find("byteLength");
+  if (length != first.end()) {
+    const nlohmann::json& len = *length;
     if (len.is_number_unsigned() && len.get<uint64_t>() > bin_length)
       return DataLoss(path + ": truncated glb: buffer 0 declares " + Bytes(len.get<uint64_t>()) +
                       ", the BIN chunk holds " + Bytes(bin_length));

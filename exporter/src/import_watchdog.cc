@@ -115,6 +115,7 @@ bool ReadUntilEof(int fd, double timeout_s, std::string* message) {
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) continue;
     const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return true;  // EOF: the child is done
     message->append(buffer, static_cast<size_t>(n));
   }
@@ -128,7 +129,14 @@ Status ConsumeResult(const std::string& path, int result_fd, const BoundedResult
   const size_t size = static_cast<size_t>(st.st_size);
   void* p = ::mmap(nullptr, size, PROT_READ, MAP_SHARED, result_fd, 0);
   if (p == MAP_FAILED) return Internal(path + ": cannot map the bounded import's result");
-  const Status s = consume(static_cast<const char*>(p), size);
+  // Decoding allocates what the result describes: its bad_alloc, like every
+  // exception of the in-process path, becomes the file's error.
+  Status s = Status::Ok();
+  try {
+    s = consume(static_cast<const char*>(p), size);
+  } catch (const std::exception& e) {
+    s = DataLoss(path + ": cannot read the bounded import's result: " + e.what());
+  }
   ::munmap(p, size);
   return s;
 }
@@ -185,7 +193,12 @@ Status RunBounded(const std::string& path, const BoundedWork& work, const Bounde
   ::close(fds[0]);
   if (timed_out) ::kill(pid, SIGKILL);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  pid_t waited;
+  while ((waited = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+  }
+  if (waited < 0) {  // e.g. a host that ignores SIGCHLD: the child's end is unknown
+    ::close(result_fd);
+    return Internal(path + ": cannot wait for the bounded import: " + std::strerror(errno));
   }
   Status s = ChildStatus(path, status, timed_out, timeout_s, memory, message);
   if (s.ok()) s = ConsumeResult(path, result_fd, consume);

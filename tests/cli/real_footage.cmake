@@ -32,7 +32,7 @@ add_test(NAME cli.run.bad_box
 add_test(NAME cli.silhouettes.real.spread_without_model
   COMMAND sh -c "test -f ${_real}/davis_goat/clip.mp4 || { echo 'no shared data: skipped'; exit 77; }; rm -rf ${_real_out}/spread && ${KEYANIM_EXE} silhouettes ${_real}/davis_goat/clip.mp4 --out ${_real_out}/spread --model ${_real_out}/no_model.onnx")
 set_tests_properties(cli.silhouettes.real.spread_without_model PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "auto picked pan: the camera moves [^\n]*; its masks spread over the frame \\(median confidence 0\\.[0-9]+\\): give a --box, or install the learned model \\(scripts/setup_learned\\.sh\\)\nsilhouettes: warning: low confidence on [0-9]+ frames")
+  PASS_REGULAR_EXPRESSION "auto picked pan: the camera moves [^\n]*; its masks spread over the frame \\(median confidence 0\\.[0-9]+\\): give a --box, or install the learned model \\([^\n]*no_model\\.onnx: absent; scripts/setup_learned\\.sh\\)\nsilhouettes: warning: low confidence on [0-9]+ frames")
 add_test(NAME cli.silhouettes.real.spread_to_learned
   COMMAND sh -c "m=\${XDG_CACHE_HOME:-\$HOME/.cache}/keyanim/isnet_medium_fp32.onnx; test -f \$m || { echo \"\$m absent: run scripts/setup_learned.sh; skipped\"; exit 77; }; test -f ${_real}/davis_horsejump-high/clip.mp4 || { echo 'no shared data: skipped'; exit 77; }; rm -rf ${_real_out}/spread_learned && ${KEYANIM_EXE} silhouettes ${_real}/davis_horsejump-high/clip.mp4 --out ${_real_out}/spread_learned --truth ${_real}/davis_horsejump-high/masks")
 # Measured 0.68 mean IoU (pan: 0.20): the regex asks for at least 0.5.

@@ -36,9 +36,13 @@ double ScaleFor(const cv::Rect& r) {
   return std::min(1.0, static_cast<double>(kMaxSide) / std::max(r.width, r.height));
 }
 
+// m(r) scaled by s, at least 1 x 1 (a 2 px wide mask scaled by 0.18 would
+// round to nothing, which cv::resize refuses).
 cv::Mat Scaled(const cv::Mat& m, const cv::Rect& r, double s, int interpolation) {
+  const cv::Size size(std::max(1, static_cast<int>(std::lround(r.width * s))),
+                      std::max(1, static_cast<int>(std::lround(r.height * s))));
   cv::Mat out;
-  cv::resize(m(r), out, cv::Size(), s, s, interpolation);
+  cv::resize(m(r), out, size, 0, 0, interpolation);
   return out;
 }
 
@@ -64,11 +68,13 @@ cv::Mat SeedFromPrior(const cv::Mat& prior) {
 // viewer, the saliency cache's replay).
 void GrabCut(const cv::Mat& img, cv::Mat& seed, cv::Mat& bgd, cv::Mat& fgd, int iterations,
              int mode, uint64_t rng_seed = 1) {
-  cv::RNG& rng = cv::theRNG();
-  const uint64_t saved = rng.state;
-  rng.state = rng_seed;
+  struct Restore {
+    cv::RNG& rng;
+    uint64_t state;
+    ~Restore() { rng.state = state; }
+  } restore{cv::theRNG(), cv::theRNG().state};
+  restore.rng.state = rng_seed;
   cv::grabCut(img, seed, cv::Rect(), bgd, fgd, iterations, mode);
-  rng.state = saved;
 }
 
 bool Seedable(const cv::Mat& seed) {

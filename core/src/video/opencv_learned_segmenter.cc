@@ -37,13 +37,16 @@ class LearnedProposer : public MaskProposer {
   Result<Image> Propose(const Image& frame, int index, const Region& region,
                         const ProposalContext& context) override {
     if (context.prior) return GrabCutFromPrior(frame, region, context, AnimalModel::kKeptColours);
+    // A point says which animal but not its extent, which is what the map
+    // would sharpen: GrabCut alone.
+    const SilhouettePrompt* prompt = context.prompt;
+    if (prompt && prompt->kind == SilhouettePrompt::Kind::kPoint)
+      return GrabCutFromPrompt(frame, region, *prompt, nullptr);
     // With nothing to go on the model sees the whole frame, and only at its
     // training size does it find a small or camouflaged animal there (goat
     // frame 0: nothing above half range at 512, the goat at 1024).
-    const bool whole = region.width == frame.width && region.height == frame.height;
-    KEYANIM_ASSIGN_OR_RETURN(Image map,
-                             Saliency(frame, index, region, whole ? kSearchSize : size_));
-    if (context.prompt) return GrabCutFromPrompt(frame, region, *context.prompt, &map);
+    KEYANIM_ASSIGN_OR_RETURN(Image map, Saliency(frame, index, region, prompt ? size_ : kSearchSize));
+    if (prompt) return GrabCutFromPrompt(frame, region, *prompt, &map);
     Image out = Image::Zeros(frame.width, frame.height, 1);
     // The map's two modes split by Otsu's threshold, kept between a sixth and
     // half the range: min-max normalisation puts a few confident pixels (an

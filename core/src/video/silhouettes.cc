@@ -159,6 +159,25 @@ Result<Silhouettes> ExtractInPlace(const std::string& input, const SilhouetteOpt
   return s;
 }
 
+// Masks that wait, run-length encoded, until auto knows which attempt it
+// keeps: the mask folder and --truth see only that one.
+class HeldMasks {
+ public:
+  MaskSink Sink() {
+    return [this](int i, const Image& mask) {
+      held_.emplace_back(i, internal::RunLengthMask::Encode(mask));
+      return Status::Ok();
+    };
+  }
+  Status Replay(const MaskSink& sink) const {
+    for (const auto& [i, mask] : held_) KEYANIM_RETURN_IF_ERROR(sink(i, mask.Decode()));
+    return Status::Ok();
+  }
+
+ private:
+  std::vector<std::pair<int, internal::RunLengthMask>> held_;
+};
+
 // Method auto, when most of `s`'s masks spread over the frame
 // (mask_spread.h): the learned model's silhouettes, which need no clean
 // background, where it is installed; otherwise nothing, and s's reason says
@@ -175,13 +194,22 @@ Result<std::optional<Silhouettes>> SpreadFallback(const std::string& input,
       options.model_path.empty() ? DefaultSaliencyModelPath() : options.model_path;
   std::error_code ec;
   if (!fs::is_regular_file(model, ec)) {
-    s->method_reason += std::string(spread) +
-                        ": give a --box, or install the learned model (scripts/setup_learned.sh)";
+    s->method_reason += std::string(spread) + ": give a --box, or install the learned model (" +
+                        model + ": absent; scripts/setup_learned.sh)";
     return std::optional<Silhouettes>();
   }
   SilhouetteOptions learned = options;
   learned.method = SilhouetteMethod::kLearned;
-  KEYANIM_ASSIGN_OR_RETURN(Silhouettes l, internal::ExtractFromFrameMasks(input, learned, progress));
+  HeldMasks held;
+  if (options.on_mask) learned.on_mask = held.Sink();
+  Result<Silhouettes> tried = internal::ExtractFromFrameMasks(input, learned, progress);
+  if (!tried.ok()) {  // the classic result stands, with what went wrong
+    s->method_reason += std::string(spread) + "; the learned model failed: " +
+                        tried.status().message();
+    return std::optional<Silhouettes>();
+  }
+  if (options.on_mask) KEYANIM_RETURN_IF_ERROR(held.Replay(options.on_mask));
+  Silhouettes l = std::move(*tried);
   internal::RateSpread(&l);
   l.method_reason = s->method_reason + spread + ": the learned model instead";
   return std::optional<Silhouettes>(std::move(l));
@@ -294,12 +322,8 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   // (SpreadFallback): its masks wait, run-length encoded, for the decision.
   const bool automatic = options.method == SilhouetteMethod::kAuto;
   SilhouetteOptions attempt = options;
-  std::vector<std::pair<int, internal::RunLengthMask>> held;
-  if (automatic && options.on_mask)
-    attempt.on_mask = [&held](int i, const Image& mask) {
-      held.emplace_back(i, internal::RunLengthMask::Encode(mask));
-      return Status::Ok();
-    };
+  HeldMasks held;
+  if (automatic && options.on_mask) attempt.on_mask = held.Sink();
   Silhouettes s;
   InPlaceRoute route;
   KEYANIM_RETURN_IF_ERROR(ExtractClassic(input, attempt, progress, &s, &route));
@@ -314,8 +338,7 @@ Result<Silhouettes> ExtractSilhouettes(const std::string& input, const Silhouett
   KEYANIM_ASSIGN_OR_RETURN(std::optional<Silhouettes> learned,
                            SpreadFallback(input, options, &s, progress));
   if (learned) return std::move(*learned);
-  if (options.on_mask)
-    for (const auto& [i, mask] : held) KEYANIM_RETURN_IF_ERROR(options.on_mask(i, mask.Decode()));
+  if (options.on_mask) KEYANIM_RETURN_IF_ERROR(held.Replay(options.on_mask));
   return s;
 }
 

@@ -118,6 +118,26 @@ TEST(BadInputTest, TruncatedGlbAtSeveralOffsets) {
   ExpectError(dir + "/short_json.glb", "truncated");
 }
 
+// A glb whose first buffer is an object without byteLength: the container
+// check must look the key up, not index a missing one (undefined in a
+// release build), and the file still fails as an import, naming it.
+TEST(BadInputTest, GlbBufferWithoutByteLength) {
+  std::string json = R"({"asset":{"version":"2.0"},"buffers":[{}]})";
+  while (json.size() % 4) json += ' ';
+  const std::string bin(12, '\0');
+  auto u32 = [](std::string* out, uint32_t v) { out->append(reinterpret_cast<char*>(&v), 4); };
+  std::string glb = "glTF";
+  u32(&glb, 2);
+  u32(&glb, static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  u32(&glb, static_cast<uint32_t>(json.size()));
+  glb += "JSON" + json;
+  u32(&glb, static_cast<uint32_t>(bin.size()));
+  glb += std::string("BIN\0", 4) + bin;
+  const std::string path = TempDir("bad_buffer_keys") + "/no_byte_length.glb";
+  WriteBytes(path, std::vector<char>(glb.begin(), glb.end()));
+  ExpectError(path, "");
+}
+
 TEST(BadInputTest, TruncatedFbxAndCollada) {
   KEYANIM_REQUIRE_DATA("fbx/fox.fbx");
   KEYANIM_REQUIRE_DATA("dae/fox.dae");

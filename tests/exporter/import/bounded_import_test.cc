@@ -66,7 +66,10 @@ void ExpectSameClip(const Clip& a, const Clip& b) {
   }
 }
 
-void ExpectSameImport(const std::string& rel, RigImportOptions options) {
+// *warnings (when set): the bounded import's warning count, so a caller can
+// require one to have crossed.
+void ExpectSameImport(const std::string& rel, RigImportOptions options,
+                      size_t* warnings = nullptr) {
   SCOPED_TRACE(rel);
   const std::string path = DataPath(rel);
   RigImportReport in_report, bounded_report;
@@ -93,13 +96,16 @@ void ExpectSameImport(const std::string& rel, RigImportOptions options) {
   ASSERT_EQ(a.clips.size(), b.clips.size());
   for (size_t c = 0; c < a.clips.size(); ++c) ExpectSameClip(a.clips[c], b.clips[c]);
   EXPECT_EQ(in_report.warnings, bounded_report.warnings);
+  if (warnings) *warnings = bounded_report.warnings.size();
 }
 
 TEST(BoundedImportTest, GlbArrivesBitForBitWithItsWarnings) {
   KEYANIM_REQUIRE_DATA("rigs/horse_breed/horse_breed.glb");
   RigImportOptions options;
   options.max_influences = 1;  // a warning to carry across
-  ExpectSameImport("rigs/horse_breed/horse_breed.glb", options);
+  size_t warnings = 0;
+  ExpectSameImport("rigs/horse_breed/horse_breed.glb", options, &warnings);
+  EXPECT_GT(warnings, 0u);
 }
 
 TEST(BoundedImportTest, FbxAndColladaArriveBitForBit) {

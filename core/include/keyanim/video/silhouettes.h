@@ -109,7 +109,8 @@ struct SilhouetteOptions {
   bool saliency_cache = true;
   std::string saliency_cache_dir;
   // Optional: receives every frame's full-frame mask, in frame order, on the
-  // calling thread.
+  // calling thread. Method auto without a prompt calls it only once it knows
+  // which method's masks it keeps (after the whole clip; none on an error).
   MaskSink on_mask;
 
   // InvalidArgument naming the bad field.
