@@ -135,7 +135,7 @@ TEST(BadInputTest, GlbBufferWithoutByteLength) {
   glb += std::string("BIN\0", 4) + bin;
   const std::string path = TempDir("bad_buffer_keys") + "/no_byte_length.glb";
   WriteBytes(path, std::vector<char>(glb.begin(), glb.end()));
-  ExpectError(path, "");
+  ExpectError(path, "cannot read as glb");
 }
 
 TEST(BadInputTest, TruncatedFbxAndCollada) {
