@@ -91,6 +91,9 @@ foreach(d ${_test_dirs})
     # core/src: white-box tests of a module's private building blocks
     # (video/background/pan_mosaic.h, ...).
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+  elseif(rel STREQUAL "exporter")
+    # exporter/src: the bounded import's wire format (rig_wire.h).
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/exporter/src)
   elseif(rel MATCHES "^plugin(/|$)")
     # plugin/src: the adapters' private building blocks (commands/options_binder.h).
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
