@@ -66,27 +66,11 @@ std::vector<Eigen::Index> FrameRows::VaryingPixels() const {
 
 void FrameRows::ToBlock(Eigen::Index begin, Eigen::Index count, Block* block) const {
   const std::array<double, 256>& scale = ByteScale();
-  const Eigen::Index p = cols();
-  block->resize(count, p);
-  for (Eigen::Index r = 0; r < count; ++r) {
-    const uint8_t* in = rows_[static_cast<size_t>(begin + r)];
-    double* out = block->data() + r * p;
-    ForEachRun([&](Eigen::Index o, Eigen::Index i, Eigen::Index length) {
-      for (Eigen::Index k = 0; k < length; ++k) out[o + k] = scale[in[i + k]];
-    });
-  }
+  FillBlock(begin, count, block, [&scale](uint8_t v) { return scale[v]; });
 }
 
 void FrameRows::ToByteBlock(Eigen::Index begin, Eigen::Index count, Block* block) const {
-  const Eigen::Index p = cols();
-  block->resize(count, p);
-  for (Eigen::Index r = 0; r < count; ++r) {
-    const uint8_t* in = rows_[static_cast<size_t>(begin + r)];
-    double* out = block->data() + r * p;
-    ForEachRun([&](Eigen::Index o, Eigen::Index i, Eigen::Index length) {
-      for (Eigen::Index k = 0; k < length; ++k) out[o + k] = in[i + k];
-    });
-  }
+  FillBlock(begin, count, block, [](uint8_t v) { return static_cast<double>(v); });
 }
 
 Eigen::MatrixXd FrameRows::ToMatrix() const {

@@ -96,9 +96,9 @@ class MatrixRows {
 // double matrix: itself, one block, unit 1. 8-bit frames: their byte values
 // (unit 255: the conversion is exact and vectorises, 1 / 255² is applied once
 // a product) in blocks of a few rows, small enough to stay in the cache
-// between the product's two uses of a block: a product then reads each byte
-// once, where blocks of 256 rows of doubles (9.4 MB, more than the cache)
-// were written and read twice, with a table look-up a pixel (half the time).
+// between the product's two uses of a block, so a product reads each byte
+// from memory once. Blocks of hundreds of rows of doubles would outgrow the
+// cache (256 rows of a 96 x 48 crop: 9.4 MB) and be read twice.
 struct OpUnits {
   template <class F>
   static void ForEachBlock(const MatrixRows& x, F&& f) {
@@ -207,8 +207,8 @@ void FillTrajectories(const Source& x, PcaResult* result) {
 // tol · |θ|; A being symmetric, an eigenvalue lies within the residual of θ,
 // so the eigenvalues are right to 1e-10 relative at worst (in practice to
 // ~residual² / gap: 1e-14 on 10k-frame clips against 1e-12) and the
-// components to ~1e-10 · λ / gap. The tighter 1e-12 cost a restart more
-// (123 products for a pan clip's 48 pairs, against 98).
+// components to ~1e-10 · λ / gap. Tighter costs restarts: 1e-12 takes 123
+// products for a pan clip's 48 pairs, against 98.
 constexpr double kLanczosTolerance = 1e-10;
 
 // The leading nev eigenpairs of op (implicitly restarted Lanczos, Spectra):

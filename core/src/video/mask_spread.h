@@ -19,7 +19,8 @@ double SpreadConfidence(const SilhouetteFrame& f, int frame_width, int frame_hei
 // Lowers each frame's confidence to its SpreadConfidence where that is lower.
 void RateSpread(Silhouettes* s);
 
-// The median of the frames' confidences (1 for no frames). Method auto
+// The median of the frames' confidences (the upper one of an even count; 1
+// for no frames). Method auto
 // answers a median under kLowSpreadConfidence (most boxes over 3/4 of the
 // frame) with another method.
 inline constexpr double kLowSpreadConfidence = 0.5;

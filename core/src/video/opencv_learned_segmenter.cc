@@ -23,9 +23,9 @@ cv::Size InputSize(int w, int h, int size) {
 
 // The model where nothing is known yet (the prompt's frame, or frame 0),
 // GrabCut afterwards. The model finds the animal, or sharpens the user's
-// box, once; following it is the kept colours' job: per-frame saliency
-// dropped a weakly salient animal (the DAVIS dog: 0.3-0.5 of the range) in
-// one frame and took a brighter object in the next, and costs 1-6 s a frame.
+// box, once; following it is the kept colours' job: saliency frame by frame
+// loses a weakly salient animal (the DAVIS dog: 0.3-0.5 of the range) in one
+// frame and takes a brighter object in the next, and costs 1-6 s a frame.
 class LearnedProposer : public MaskProposer {
  public:
   LearnedProposer(std::string model_path, int threads, SaliencyCache cache, int size)

@@ -57,27 +57,44 @@ class FrameRows {
   // rows, in order; `block` (Block) is reused between calls.
   template <class F>
   void ForEachBlock(F&& f) const {
-    Block block;
-    for (Eigen::Index begin = 0; begin < rows(); begin += kFrameBlockRows) {
-      const Eigen::Index count = std::min(kFrameBlockRows, rows() - begin);
-      ToBlock(begin, count, &block);
-      f(begin, static_cast<const Block&>(block));
-    }
+    ForEachBlockOf(kFrameBlockRows, /*bytes=*/false, f);
   }
   // The same with ToByteBlock's byte values, in blocks of at most rows_per_block
   // (>= 1) rows: a block small enough for the cache can be used twice while it
   // is there (the Lanczos product X_cᵀ (X_c v) reads each block twice).
   template <class F>
   void ForEachByteBlock(Eigen::Index rows_per_block, F&& f) const {
-    Block block;
-    for (Eigen::Index begin = 0; begin < rows(); begin += rows_per_block) {
-      const Eigen::Index count = std::min(rows_per_block, rows() - begin);
-      ToByteBlock(begin, count, &block);
-      f(begin, static_cast<const Block&>(block));
-    }
+    ForEachBlockOf(rows_per_block, /*bytes=*/true, f);
   }
 
  private:
+  template <class F>
+  void ForEachBlockOf(Eigen::Index rows_per_block, bool bytes, F& f) const {
+    Block block;
+    for (Eigen::Index begin = 0; begin < rows(); begin += rows_per_block) {
+      const Eigen::Index count = std::min(rows_per_block, rows() - begin);
+      if (bytes)
+        ToByteBlock(begin, count, &block);
+      else
+        ToBlock(begin, count, &block);
+      f(begin, static_cast<const Block&>(block));
+    }
+  }
+  // Rows [begin, begin + count) of the view into *block (count x cols()),
+  // each byte through `value`.
+  template <class V>
+  void FillBlock(Eigen::Index begin, Eigen::Index count, Block* block, V&& value) const {
+    const Eigen::Index p = cols();
+    block->resize(count, p);
+    for (Eigen::Index r = 0; r < count; ++r) {
+      const uint8_t* in = rows_[static_cast<size_t>(begin + r)];
+      double* out = block->data() + r * p;
+      ForEachRun([&](Eigen::Index o, Eigen::Index i, Eigen::Index length) {
+        for (Eigen::Index k = 0; k < length; ++k) out[o + k] = value(in[i + k]);
+      });
+    }
+  }
+
   // Byte k of row i's view: rows_[i][k] or rows_[i][pixels_[k]].
   uint8_t At(Eigen::Index i, Eigen::Index k) const {
     const uint8_t* r = rows_[static_cast<size_t>(i)];

@@ -26,7 +26,8 @@ namespace keyanim {
 constexpr int kDensePcaMaxFrames = 2000;
 // The partial solver reports the fewest of kPartialComponents · 2^k leading
 // eigenpairs (at most the rank) that meet the options; it solves for
-// 2 · kPartialComponents at once, one Lanczos run where 24 then 48 took two.
+// 2 · kPartialComponents at once: one Lanczos run, where solving for 24 and
+// then for more when they do not suffice takes two.
 constexpr int kPartialComponents = 24;
 
 // Which eigensolver: kAuto picks dense up to kDensePcaMaxFrames frames.
