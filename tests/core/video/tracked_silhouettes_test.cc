@@ -91,7 +91,7 @@ TEST(TrackedSilhouettes, LearnedSeedKeepsTheTreesOutOfTheHorse) {
   // The rider's box holds a dark tree line that GrabCut's colour models take
   // for the horse; the model's map marks it not salient. With it the horse
   // and rider are found about as well as GrabCut finds the easy dog.
-  // (Measured on these 12 frames: 0.75 with the model, 0.39 without.)
+  // (Measured on these 12 frames: 0.71 with the model, 0.39 without.)
   EXPECT_GE(learned->mean, 0.65);
   EXPECT_GE(learned->mean, alone->mean + 0.1);
 }
