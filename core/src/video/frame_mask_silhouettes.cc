@@ -50,7 +50,7 @@ Result<std::vector<TrackedMask>> Track(const std::string& input, const Silhouett
   const bool learned = o.method == SilhouetteMethod::kLearned;
   if (!learned && o.prompt.empty())
     return InvalidArgument("method grabcut needs a prompt (--box X,Y,W,H or --point X,Y)");
-  const std::string model_path = o.model_path.empty() ? DefaultSaliencyModelPath() : o.model_path;
+  const std::string model_path = LearnedModelPath(o);
   std::error_code ec;
   if (learned && !std::filesystem::is_regular_file(model_path, ec))
     return NotFound(model_path + ": no learned model; run scripts/setup_learned.sh");
@@ -140,6 +140,10 @@ Status Import(const SilhouetteOptions& o, FrameSource& src, MaskKeeper* keeper) 
 }
 
 }  // namespace
+
+std::string LearnedModelPath(const SilhouetteOptions& o) {
+  return o.model_path.empty() ? DefaultSaliencyModelPath() : o.model_path;
+}
 
 bool UsesFrameMasks(const SilhouetteOptions& o) {
   return !o.masks_dir.empty() || o.method == SilhouetteMethod::kLearned ||

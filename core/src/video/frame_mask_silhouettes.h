@@ -21,6 +21,10 @@ Result<Silhouettes> ExtractFromFrameMasks(const std::string& input,
                                           const SilhouetteOptions& options,
                                           const ProgressFn& progress);
 
+// The learned model kLearned reads: options.model_path, or the one
+// scripts/setup_learned.sh installs (DefaultSaliencyModelPath()).
+std::string LearnedModelPath(const SilhouetteOptions& options);
+
 // The default model input's longer side for kLearned on a box prompt's
 // region (the whole frame is searched at 1024, ISNet's training size): in a
 // crop around the box 512 keeps the animal's outline (horse jump: the seed it

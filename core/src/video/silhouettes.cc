@@ -24,7 +24,6 @@
 #include "keyanim/video/frame_source.h"
 #include "keyanim/video/segmentation.h"
 #include "video/frame_prefetch.h"
-#include "video/saliency_model.h"
 #include "video/scan_pass.h"
 #include "video/segment_pass.h"
 #include "video/segmentation/color_segmentation.h"
@@ -190,8 +189,7 @@ Result<std::optional<Silhouettes>> SpreadFallback(const std::string& input,
   char spread[96];
   std::snprintf(spread, sizeof(spread), "; its masks spread over the frame (median confidence %.2f)",
                 median);
-  const std::string model =
-      options.model_path.empty() ? DefaultSaliencyModelPath() : options.model_path;
+  const std::string model = internal::LearnedModelPath(options);
   std::error_code ec;
   if (!fs::is_regular_file(model, ec)) {
     s->method_reason += std::string(spread) + ": give a --box, or install the learned model (" +
